@@ -1,0 +1,15 @@
+#pragma once
+// Each subcommand of `row` registers itself on the CLI11 app and runs from its callback. The exit code of the process
+// is what the callback stores in `exit_code`.
+#include <CLI/CLI.hpp>
+
+namespace row::cli {
+
+struct Context {
+  int exit_code = 0;
+};
+
+void add_areas(CLI::App& app, Context& context);
+void add_simulate(CLI::App& app, Context& context);
+
+}  // namespace row::cli

@@ -1,0 +1,11 @@
+# SANITIZER=address, undefined or address,undefined: applied to every target of the project.
+if(SANITIZER)
+  string(REPLACE "," ";" _row_sanitizers "${SANITIZER}")
+  foreach(s IN LISTS _row_sanitizers)
+    if(NOT s MATCHES "^(address|undefined|leak|thread)$")
+      message(FATAL_ERROR "SANITIZER: unknown sanitizer '${s}' (use address, undefined)")
+    endif()
+  endforeach()
+  add_compile_options(-fsanitize=${SANITIZER} -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=${SANITIZER})
+endif()

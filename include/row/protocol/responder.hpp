@@ -1,0 +1,121 @@
+#pragma once
+/// @file
+/// @brief V_f2's side of the negotiation: policies that decide, and the endpoint that answers, with no I/O.
+///
+/// The endpoint gives each request (requester id, request id) exactly one answer and repeats that answer for a
+/// duplicate; it ignores requests addressed to other vehicles; while it has granted its negotiable area to one
+/// vehicle it rejects others as `busy` (principle 2: one owner at a time).
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <utility>
+
+#include "row/core/params.hpp"
+#include "row/core/random.hpp"
+#include "row/protocol/messages.hpp"
+
+namespace row {
+
+/// A responder's answer. The silent ones send no message: the responder shows them by its motion (Section 3.5.2).
+enum class Answer : std::uint8_t {
+  consent = 0,     ///< explicit consent (V2V)
+  reject,          ///< explicit reject (V2V)
+  silent_consent,  ///< no message; keeps speed or decelerates
+  silent_reject,   ///< no message; accelerates
+};
+const char* to_string(Answer a) noexcept;
+
+/// What the responder perceives when it decides.
+struct ResponderContext {
+  double own_speed_mps = 0.0;
+  std::optional<double> requester_speed_mps;  ///< unknown when the requester's state was not received
+  std::optional<double> gap_to_requester_m;   ///< d(ego, f2) as f2 sees it
+  Params params;
+};
+
+class ResponderPolicy {
+ public:
+  virtual ~ResponderPolicy() = default;
+  /// @return the answer to `request`; may draw from `rng`.
+  virtual Answer answer(const MergeRequest& request, const ResponderContext& context, Rng& rng) = 0;
+  /// The reason sent with an explicit reject from this policy.
+  virtual RejectReason reject_reason(const MergeRequest& request, const ResponderContext& context) const;
+  virtual const char* name() const noexcept = 0;
+};
+
+/// @return true when the requester is known to be outside the responder's forbidden area, F(f2, ego) (Eq 6).
+bool request_is_safe(const ResponderContext& context) noexcept;
+
+/// A rational automated vehicle: consents exactly when the request is safe for it, rejects (unsafe_gap) otherwise.
+class RationalResponder final : public ResponderPolicy {
+ public:
+  Answer answer(const MergeRequest& request, const ResponderContext& context, Rng& rng) override;
+  const char* name() const noexcept override { return "rational"; }
+};
+
+/// An automated vehicle that consents to a safe request with probability p (seeded) and rejects otherwise.
+class ProbabilisticResponder final : public ResponderPolicy {
+ public:
+  explicit ProbabilisticResponder(double consent_probability) : p_(consent_probability) {}
+  Answer answer(const MergeRequest& request, const ResponderContext& context, Rng& rng) override;
+  RejectReason reject_reason(const MergeRequest& request, const ResponderContext& context) const override;
+  const char* name() const noexcept override { return "probabilistic"; }
+  double consent_probability() const noexcept { return p_; }
+
+ private:
+  double p_;
+};
+
+/// A human-like driver: never sends a message. Consents (keeps speed or decelerates) with probability p, otherwise
+/// rejects by accelerating.
+class HumanLikeResponder final : public ResponderPolicy {
+ public:
+  explicit HumanLikeResponder(double consent_probability) : p_(consent_probability) {}
+  Answer answer(const MergeRequest& request, const ResponderContext& context, Rng& rng) override;
+  const char* name() const noexcept override { return "human"; }
+
+ private:
+  double p_;
+};
+
+/// Counters of the responder endpoint.
+struct ResponderStats {
+  std::uint64_t answered = 0;
+  std::uint64_t duplicates = 0;           ///< requests seen before, answered again with the same answer
+  std::uint64_t not_addressed = 0;        ///< requests to another vehicle, ignored
+  std::uint64_t busy = 0;                 ///< rejected because the area was granted to another vehicle
+};
+
+class ResponderEndpoint {
+ public:
+  ResponderEndpoint(VehicleId self, std::unique_ptr<ResponderPolicy> policy);
+
+  /// @brief Handles a request at `now`.
+  /// @return the response to send, if the answer is explicit; std::nullopt for a silent answer or an ignored request.
+  /// The decision itself is available as last_answer().
+  std::optional<MergeResponse> on_request(const MergeRequest& request, const ResponderContext& context, Time now,
+                                          Rng& rng);
+
+  /// The merging vehicle reported an end (completed, returned, aborted): the grant it held is released.
+  void on_status(const MergeStatus& status);
+  /// Releases the grant of `vehicle` (it was lost, or its window of use ran out).
+  void release(const VehicleId& vehicle);
+
+  /// The vehicle that holds this responder's negotiable area now, if any.
+  const std::optional<VehicleId>& granted_to() const noexcept { return granted_to_; }
+  /// The answer given to the newest (not ignored) request.
+  std::optional<Answer> last_answer() const noexcept { return last_answer_; }
+  const ResponderStats& stats() const noexcept { return stats_; }
+  const ResponderPolicy& policy() const noexcept { return *policy_; }
+
+ private:
+  VehicleId self_;
+  std::unique_ptr<ResponderPolicy> policy_;
+  std::map<std::pair<VehicleId, RequestId>, std::pair<Answer, std::optional<MergeResponse>>> answered_;
+  std::optional<VehicleId> granted_to_;
+  std::optional<Answer> last_answer_;
+  ResponderStats stats_;
+};
+
+}  // namespace row

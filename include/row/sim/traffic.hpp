@@ -1,0 +1,30 @@
+#pragma once
+/// @file
+/// @brief Target-lane traffic with log-normal headways (Eq 8, Eq 9), drawn from a seeded Rng.
+
+#include <vector>
+
+#include "row/core/random.hpp"
+#include "row/core/vehicle.hpp"
+
+namespace row::sim {
+
+struct TrafficSpec {
+  LaneIndex lane = 2;
+  double flow_veh_h = 1200.0;     ///< lambda
+  double sigma = 0.8;             ///< log-normal scale (Section 5.1)
+  double speed_mps = 20.0;        ///< v_L2
+  double from_m = -1000.0;        ///< rearmost position to fill
+  double to_m = 300.0;            ///< foremost position to fill
+  ResponderKind responder = ResponderKind::probabilistic;
+  double consent_probability = 1.0;
+  const char* id_prefix = "t";
+};
+
+/// @brief Places vehicles from `to_m` backwards to `from_m`, front bumpers one headway h * speed apart, h drawn from
+/// the log-normal of Eq 8 with mu from Eq 9. The first vehicle stands a uniform share of a headway behind `to_m`.
+/// A headway shorter than one vehicle length plus 1 m at this speed is lengthened to it (vehicles cannot overlap).
+/// @return the setups, front to back, ids prefix0, prefix1, ...
+std::vector<VehicleSetup> generate_traffic(const TrafficSpec& spec, const Params& p, Rng& rng);
+
+}  // namespace row::sim

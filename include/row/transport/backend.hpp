@@ -1,0 +1,92 @@
+#pragma once
+/// @file
+/// @brief The seam between the project and a DDS vendor: the interface every adapter implements.
+///
+/// A backend writes the project's own message values and hands what it receives, still unvalidated, to an
+/// IncomingQueue that the vehicle drains at its own step. No vendor type appears here. Backends are made by
+/// make_backend() (backend_factory.hpp), by name: "inproc", "cyclonedds", "fastdds".
+///
+/// Threading: write() may be called from any thread; the vendor's listener threads push into the queue.
+
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "row/protocol/messages.hpp"
+#include "row/transport/status.hpp"
+
+namespace row::transport {
+
+/// A peer's state stream came alive or was lost (DDS liveliness / instance state of its vehicle_state instance).
+struct PeerEvent {
+  VehicleId peer;
+  bool alive = false;
+};
+
+/// What a backend hands up: a decoded sample (not yet validated) or a peer event.
+using Incoming = std::variant<Message, PeerEvent>;
+
+/// The queue between the vendor's listener threads and the vehicle's step. Thread-safe.
+class IncomingQueue {
+ public:
+  /// Appends one item and wakes a waiting reader. Allocates.
+  void push(Incoming item);
+  /// Moves every queued item to the end of `out`, in arrival order. Never blocks on an empty queue.
+  void take(std::vector<Incoming>& out);
+  /// Blocks until the queue is not empty or `timeout` has passed (wall clock, for process loops only).
+  /// @return true when something is queued.
+  bool wait_for(std::chrono::nanoseconds timeout);
+  /// Wakes every waiter (used at shutdown).
+  void interrupt();
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable ready_;
+  std::deque<Incoming> items_;
+  bool interrupted_ = false;
+};
+
+/// Which QoS a topic gets; docs/transport.md explains each choice.
+struct TopicQos {
+  bool reliable = true;
+  bool transient_local = false;
+  std::int32_t depth = 1;  ///< keep-last depth per instance
+};
+
+/// @return the project's QoS for a topic: state keep-last 1 best-effort... see the definition.
+TopicQos qos_of(Topic t) noexcept;
+
+struct BackendConfig {
+  int domain_id = 0;                   ///< DDS domain; tests use one of their own each.
+  std::string participant_name;        ///< Usually the vehicle id; shown in vendor diagnostics.
+  std::string vendor_config_file;      ///< A vendor XML file; empty: the shipped loopback-only default.
+  std::vector<Topic> subscriptions;    ///< Topics to read; empty: every topic.
+  /// Writer liveliness lease on the vehicle_state topic: a peer whose process dies or freezes is reported lost
+  /// (PeerEvent{alive=false}) within about this time.
+  std::chrono::milliseconds liveliness_lease{1000};
+  std::int32_t max_instances = 512;    ///< Resource limit per keyed topic (vehicles). Fast DDS defaults to 10.
+};
+
+class Backend {
+ public:
+  virtual ~Backend() = default;
+  Backend() = default;
+  Backend(const Backend&) = delete;
+  Backend& operator=(const Backend&) = delete;
+
+  /// @brief Writes one message on its topic, as it is (no validation: fault agents rely on that).
+  /// @return ok, invalid_argument (a value the wire type cannot carry), vendor_error. Thread-safe.
+  virtual Status write(const Message& message) = 0;
+  /// @return "inproc", "cyclonedds" or "fastdds".
+  virtual const char* vendor() const noexcept = 0;
+};
+
+/// What a backend factory returns: the backend, or why it could not be made.
+using BackendOrError = std::variant<std::unique_ptr<Backend>, Error>;
+
+}  // namespace row::transport

@@ -1,0 +1,154 @@
+#include "merging_base.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "row/core/areas.hpp"
+
+namespace row::detail {
+
+double MergingBase::adjust(const StrategyInput& in) const {
+  return adjustment_acceleration(*in.ego, setup_.origin_lane, setup_.target_lane, *in.perceived, refused_,
+                                 setup_.kind == StrategyKind::rss, setup_.params);
+}
+
+void MergingBase::give_up(Time now) {
+  if (!finished()) give_up_at_ = now;
+}
+
+void MergingBase::send_status(const StrategyInput& in, MergePhase phase, StatusReason why, StrategyOutput& out) {
+  MergeStatus s;
+  s.vehicle = setup_.self;
+  s.request_id = current_request_;
+  s.phase = phase;
+  s.reason = why;
+  s.stamp = in.now;
+  stats_.last_reason = why;
+  out.send.emplace_back(s);
+}
+
+void MergingBase::send_intent(const StrategyInput& in, bool active, StrategyOutput& out) {
+  if (active && !intent_since_) intent_since_ = in.now;
+  MergeIntent i;
+  i.vehicle = setup_.self;
+  i.from_lane = setup_.origin_lane;
+  i.to_lane = setup_.target_lane;
+  i.since = intent_since_.value_or(in.now);
+  i.active = active;
+  out.send.emplace_back(i);
+}
+
+void MergingBase::start_move(const StrategyInput& in, StatusReason why, RequestId request, StrategyOutput& out) {
+  current_request_ = request;
+  if (!stats_.started_at) stats_.started_at = in.now;
+  if (!signals_before_move()) send_intent(in, true, out);
+  out.lateral = LateralCommand::start;
+  following_f2_ = false;
+  stage_ = Stage::action;
+  send_status(in, MergePhase::started, why, out);
+}
+
+void MergingBase::negotiate(const StrategyInput&, const Neighbours&, StrategyOutput&) {}
+
+StrategyOutput MergingBase::step(const StrategyInput& in) {
+  StrategyOutput out;
+  const Params& p = setup_.params;
+  const VehicleState& ego = *in.ego;
+  const Neighbours n = find_neighbours(ego, setup_.origin_lane, setup_.target_lane, *in.perceived, p.search_horizon_m);
+
+  if (give_up_at_ && !finished()) {
+    stage_ = Stage::aborted;
+    send_status(in, MergePhase::aborted, StatusReason::gave_up, out);
+    send_intent(in, false, out);
+    if (ego.lane != ego.target_lane) out.lateral = LateralCommand::return_;
+    return out;
+  }
+  if (signals_before_move() && !intent_since_ && !finished()) send_intent(in, true, out);
+
+  switch (stage_) {
+    case Stage::longitudinal_adjustment:
+      out.accel_mps2 = adjust(in);
+      start_or_negotiate(in, n, out);
+      break;
+    case Stage::negotiation:
+      out.accel_mps2 = adjust(in);
+      negotiate(in, n, out);
+      break;
+    case Stage::action:
+      if (ego.lane == setup_.target_lane) {
+        stage_ = Stage::completed;
+        stats_.completed_at = in.now;
+        send_status(in, MergePhase::completed, StatusReason::lane_reached, out);
+        send_intent(in, false, out);
+        break;
+      }
+      act(in, n, out);
+      break;
+    case Stage::returning:
+      out.accel_mps2 = std::min(adjust(in), follow_limit(ego, n.l1, p));
+      if (ego.lane == ego.target_lane && ego.lane == setup_.origin_lane) stage_ = Stage::longitudinal_adjustment;
+      break;
+    case Stage::completed:
+    case Stage::aborted: {
+      // Keep the lane: follow the leader at its speed.
+      const Perceived* leader = find_neighbours(ego, ego.lane, ego.lane, *in.perceived, p.search_horizon_m).l1;
+      const double v_goal = leader ? leader->state.speed_mps : ego.speed_mps;
+      out.accel_mps2 = std::min(std::clamp(0.8 * (v_goal - ego.speed_mps), -p.comfort_brake_mps2, p.a_max_accel_mps2),
+                                follow_limit(ego, leader, p));
+      break;
+    }
+  }
+  return out;
+}
+
+void MergingBase::act(const StrategyInput& in, const Neighbours& n, StrategyOutput& out) {
+  const Params& p = setup_.params;
+  const VehicleState& ego = *in.ego;
+  // Match the target lane's speed while keeping out of both leaders' forbidden areas (A4: both lanes are ours).
+  const double v_goal = n.l2 ? n.l2->state.speed_mps : (n.f2 ? n.f2->state.speed_mps : ego.speed_mps);
+  double a = std::clamp(0.8 * (v_goal - ego.speed_mps), -p.comfort_brake_mps2, p.a_max_accel_mps2);
+
+  const bool f2_accelerating = n.f2 && n.f2->state.accel_mps2 > p.accel_tolerance_mps2 &&
+                               gap_behind(ego, n.f2->state, p) <
+                                   negotiable_boundary_f2(ego.speed_mps, n.f2->state.speed_mps, p).value_or(0.0);
+  if (f2_accelerating || following_f2_) {
+    const double v_after = std::min(p.v_max_mps, std::max(ego.speed_mps, n.f2 ? n.f2->state.speed_mps : 0.0));
+    const bool entered = ego.lateral_progress >= p.lane_entry_progress;
+    if (!entered) {
+      begin_return(in, n, StatusReason::f2_accelerated, 1.0, out);  // 6.2.1 i: stop merging
+      return;
+    }
+    if (space_ahead_sufficient(ego, n, v_after)) {
+      following_f2_ = true;  // 6.2.1 ii: accelerate like f2 and complete
+      if (n.f2) a = std::max(a, std::min(n.f2->state.accel_mps2, p.a_max_accel_mps2));
+    } else {
+      begin_return(in, n, StatusReason::f2_accelerated, 1.0, out);  // 6.2.1 iii
+      return;
+    }
+  }
+  a = std::min({a, follow_limit(ego, n.l1, p), follow_limit(ego, n.l2, p)});
+  out.accel_mps2 = a;
+}
+
+void MergingBase::begin_return(const StrategyInput& in, const Neighbours& n, StatusReason why, double speedup,
+                               StrategyOutput& out) {
+  const Params& p = setup_.params;
+  const VehicleState& ego = *in.ego;
+  if (n.f2 && stats_.started_at && n.f2->state.accel_mps2 > 0.0) {
+    // Eq 10: the time left to get back, against the time the way back takes.
+    const double t_merging = to_seconds(in.now - *stats_.started_at);
+    stats_.elude_time_s =
+        elude_time(ego.speed_mps, n.f2->state.speed_mps, t_merging, n.f2->state.accel_mps2, p).value_or(0.0);
+    stats_.return_time_needed_s = ego.lateral_progress * p.lateral_duration_s / speedup;
+  }
+  ++stats_.returns;
+  if (n.f2) refused_.insert(n.f2->state.id);  // it broke the agreement: its area stays forbidden to us
+  following_f2_ = false;
+  stage_ = Stage::returning;
+  out.lateral = LateralCommand::return_;
+  out.lateral_speedup = speedup;
+  out.accel_mps2 = std::min(adjust(in), follow_limit(ego, n.l1, p));
+  send_status(in, MergePhase::returned, why, out);
+}
+
+}  // namespace row::detail

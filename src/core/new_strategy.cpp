@@ -1,0 +1,166 @@
+// The paper's strategy (Section 3.5, Fig 4): direct merge when Eq 2 holds; otherwise, when Eq 3 holds, ask V_f2 and
+// wait up to the feedback window; consent or safe silence hands the negotiable area to the ego.
+#include <optional>
+
+#include "merging_base.hpp"
+#include "row/core/areas.hpp"
+
+namespace row::detail {
+namespace {
+
+class NewStrategy final : public MergingBase {
+ public:
+  using MergingBase::MergingBase;
+  const char* name() const noexcept override { return "new"; }
+
+ protected:
+  bool signals_before_move() const noexcept override { return true; }
+
+  bool space_ahead_sufficient(const VehicleState& ego, const Neighbours& n, double v_after) const override {
+    if (!n.l2) return true;
+    const auto needed = forbidden_l2(v_after, n.l2->state.speed_mps, setup_.params);
+    return needed && gap_ahead(ego, n.l2->state, setup_.params) >= *needed;
+  }
+
+  bool start_or_negotiate(const StrategyInput& in, const Neighbours& n, StrategyOutput& out) override {
+    const Params& p = setup_.params;
+    GapScene scene = gap_scene(*in.ego, n, p);
+    if (direct_merging_gap(scene, p).accepted()) {
+      start_move(in, StatusReason::direct_gap, 0, out);
+      return true;
+    }
+    // A follower that refused us has no negotiable area for us any more: only Eq 2 can let us in in front of it.
+    if (n.f2 && refused_.count(n.f2->state.id) == 0 && stream_fresh(*n.f2, in.now, p) &&
+        negotiated_merging_gap(scene, p).accepted()) {
+      MergeRequest r;
+      r.request_id = ++next_request_;
+      r.from = setup_.self;
+      r.to = n.f2->state.id;
+      r.target_lane = setup_.target_lane;
+      r.sent_at = in.now;
+      r.gap_m = scene.f2->gap_m;
+      session_.emplace(r, p.feedback_window);
+      ++stats_.requests_sent;
+      current_request_ = r.request_id;
+      out.send.emplace_back(r);
+      stage_ = Stage::negotiation;
+    }
+    return false;
+  }
+
+  void negotiate(const StrategyInput& in, const Neighbours& n, StrategyOutput& out) override {
+    const Params& p = setup_.params;
+    RequesterSession& s = *session_;
+    const VehicleId& f2_id = s.request().to;
+    for (const auto& response : in.responses) {
+      if (s.on_response(response, in.now) != ResponseHandling::accepted) ++stats_.responses_ignored;
+    }
+    const auto it = in.perceived->find(f2_id);
+    ResponderObservation seen;
+    if (it != in.perceived->end()) {
+      seen.stream_fresh = stream_fresh(it->second, in.now, p);
+      seen.accelerating = it->second.state.accel_mps2 > p.accel_tolerance_mps2;
+      seen.decelerating = it->second.state.accel_mps2 < -p.accel_tolerance_mps2;
+    }
+    // f2 is no longer the follower of our gap, or the gap no longer meets Eq 3 rows 1-3: cancel.
+    const bool same_f2 = n.f2 && n.f2->state.id == f2_id;
+    if (!s.ended()) {
+      const GapVerdict gap = same_f2 ? negotiated_merging_gap(gap_scene(*in.ego, n, p), p) : GapVerdict{};
+      const bool gap_lost = !same_f2 || gap.failed(GapCondition::f2_forbidden) ||
+                            gap.failed(GapCondition::l1_forbidden) || gap.failed(GapCondition::l2_forbidden);
+      if (gap_lost) s.cancel(in.now);
+    }
+    if (!s.ended()) s.on_observation(seen, in.now);
+    if (auto deadline = s.next_deadline(); deadline && in.now >= *deadline) s.on_deadline(in.now, seen);
+    if (!s.ended()) return;
+
+    switch (*s.end()) {
+      case SessionEnd::consented:
+      case SessionEnd::acquiesced: {
+        const bool consent = *s.end() == SessionEnd::consented;
+        ++(consent ? stats_.consented : stats_.acquiesced);
+        // The area is ours, but the forbidden areas still bind: recheck Eq 3 rows 1-3 at this instant.
+        const GapVerdict gap = same_f2 ? negotiated_merging_gap(gap_scene(*in.ego, n, p), p) : GapVerdict{};
+        const bool usable = same_f2 && !gap.failed(GapCondition::f2_forbidden) &&
+                            !gap.failed(GapCondition::l1_forbidden) && !gap.failed(GapCondition::l2_forbidden);
+        if (usable) {
+          start_move(in, consent ? StatusReason::consented : StatusReason::acquiesced, s.request().request_id, out);
+        } else {
+          stage_ = Stage::longitudinal_adjustment;
+        }
+        break;
+      }
+      case SessionEnd::rejected:
+        ++stats_.rejected;
+        refused_.insert(f2_id);  // the negotiable area becomes forbidden until the next gap
+        stage_ = Stage::longitudinal_adjustment;
+        break;
+      case SessionEnd::unsafe_silence:
+        ++stats_.unsafe_silence;
+        refused_.insert(f2_id);
+        stage_ = Stage::longitudinal_adjustment;
+        break;
+      case SessionEnd::cancelled:
+      case SessionEnd::aborted:
+        ++stats_.cancelled;
+        stage_ = Stage::longitudinal_adjustment;
+        break;
+    }
+    session_.reset();
+  }
+
+ private:
+  std::optional<RequesterSession> session_;
+  RequestId next_request_ = 0;
+};
+
+// The RSS baseline (Fig 3b): merge only when the RSS safe distances hold to l1, l2 and from f2; no negotiation; the
+// turn signal comes on with the move.
+class RssStrategy final : public MergingBase {
+ public:
+  using MergingBase::MergingBase;
+  const char* name() const noexcept override { return "rss"; }
+
+ protected:
+  bool signals_before_move() const noexcept override { return false; }
+
+  bool space_ahead_sufficient(const VehicleState& ego, const Neighbours& n, double v_after) const override {
+    if (!n.l2) return true;
+    const auto needed = rss_front(v_after, n.l2->state.speed_mps, setup_.params);
+    return needed && gap_ahead(ego, n.l2->state, setup_.params) >= *needed;
+  }
+
+  bool start_or_negotiate(const StrategyInput& in, const Neighbours& n, StrategyOutput& out) override {
+    if (!rss_gap(gap_scene(*in.ego, n, setup_.params), setup_.params).accepted()) return false;
+    start_move(in, StatusReason::rss_gap, 0, out);
+    return true;
+  }
+};
+
+}  // namespace
+}  // namespace row::detail
+
+namespace row {
+
+std::unique_ptr<LaneChangeStrategy> make_strategy(const StrategySetup& setup) {
+  if (setup.kind == StrategyKind::rss) return std::make_unique<detail::RssStrategy>(setup);
+  return std::make_unique<detail::NewStrategy>(setup);
+}
+
+const char* to_string(StrategyKind k) noexcept {
+  return k == StrategyKind::rss ? "rss" : "new";
+}
+
+const char* to_string(Stage s) noexcept {
+  switch (s) {
+    case Stage::longitudinal_adjustment: return "longitudinal_adjustment";
+    case Stage::negotiation: return "negotiation";
+    case Stage::action: return "action";
+    case Stage::returning: return "returning";
+    case Stage::completed: return "completed";
+    case Stage::aborted: return "aborted";
+  }
+  return "unknown";
+}
+
+}  // namespace row

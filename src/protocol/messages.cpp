@@ -1,0 +1,108 @@
+#include "row/protocol/messages.hpp"
+
+#include <tuple>
+
+namespace row {
+
+bool operator==(const VehicleState& a, const VehicleState& b) noexcept {
+  return std::tie(a.id, a.seq, a.stamp, a.position_m, a.lane, a.target_lane, a.speed_mps, a.accel_mps2,
+                  a.lateral_progress) == std::tie(b.id, b.seq, b.stamp, b.position_m, b.lane, b.target_lane,
+                                                  b.speed_mps, b.accel_mps2, b.lateral_progress);
+}
+bool operator==(const MergeIntent& a, const MergeIntent& b) noexcept {
+  return std::tie(a.vehicle, a.from_lane, a.to_lane, a.since, a.active) ==
+         std::tie(b.vehicle, b.from_lane, b.to_lane, b.since, b.active);
+}
+bool operator==(const MergeRequest& a, const MergeRequest& b) noexcept {
+  return std::tie(a.version, a.request_id, a.from, a.to, a.target_lane, a.sent_at, a.gap_m) ==
+         std::tie(b.version, b.request_id, b.from, b.to, b.target_lane, b.sent_at, b.gap_m);
+}
+bool operator==(const MergeResponse& a, const MergeResponse& b) noexcept {
+  return std::tie(a.version, a.request_id, a.from, a.to, a.decision, a.reason, a.sent_at) ==
+         std::tie(b.version, b.request_id, b.from, b.to, b.decision, b.reason, b.sent_at);
+}
+bool operator==(const MergeStatus& a, const MergeStatus& b) noexcept {
+  return std::tie(a.version, a.vehicle, a.request_id, a.phase, a.reason, a.stamp) ==
+         std::tie(b.version, b.vehicle, b.request_id, b.phase, b.reason, b.stamp);
+}
+bool operator==(const ClockTick& a, const ClockTick& b) noexcept {
+  return std::tie(a.step, a.time, a.expected_samples) == std::tie(b.step, b.time, b.expected_samples);
+}
+bool operator==(const StepReport& a, const StepReport& b) noexcept {
+  return std::tie(a.vehicle, a.step, a.samples_written) == std::tie(b.vehicle, b.step, b.samples_written);
+}
+
+const VehicleId& sender_of(const Message& m) noexcept {
+  static const VehicleId clock_master;  // ClockTick has no vehicle sender
+  switch (topic_of(m)) {
+    case Topic::vehicle_state: return std::get<VehicleState>(m).id;
+    case Topic::merge_intent: return std::get<MergeIntent>(m).vehicle;
+    case Topic::merge_request: return std::get<MergeRequest>(m).from;
+    case Topic::merge_response: return std::get<MergeResponse>(m).from;
+    case Topic::merge_status: return std::get<MergeStatus>(m).vehicle;
+    case Topic::clock_tick: return clock_master;
+    case Topic::step_report: return std::get<StepReport>(m).vehicle;
+  }
+  return clock_master;
+}
+
+const char* topic_name(Topic t) noexcept {
+  switch (t) {
+    case Topic::vehicle_state: return "row_vehicle_state";
+    case Topic::merge_intent: return "row_merge_intent";
+    case Topic::merge_request: return "row_merge_request";
+    case Topic::merge_response: return "row_merge_response";
+    case Topic::merge_status: return "row_merge_status";
+    case Topic::clock_tick: return "row_clock_tick";
+    case Topic::step_report: return "row_step_report";
+  }
+  return "row_unknown";
+}
+
+const char* to_string(Decision d) noexcept {
+  switch (d) {
+    case Decision::consent: return "consent";
+    case Decision::reject: return "reject";
+  }
+  return "unknown";
+}
+
+const char* to_string(RejectReason r) noexcept {
+  switch (r) {
+    case RejectReason::none: return "none";
+    case RejectReason::unsafe_gap: return "unsafe_gap";
+    case RejectReason::policy: return "policy";
+    case RejectReason::busy: return "busy";
+    case RejectReason::bad_request: return "bad_request";
+  }
+  return "unknown";
+}
+
+const char* to_string(MergePhase p) noexcept {
+  switch (p) {
+    case MergePhase::started: return "started";
+    case MergePhase::completed: return "completed";
+    case MergePhase::returned: return "returned";
+    case MergePhase::aborted: return "aborted";
+  }
+  return "unknown";
+}
+
+const char* to_string(StatusReason r) noexcept {
+  switch (r) {
+    case StatusReason::none: return "none";
+    case StatusReason::direct_gap: return "direct_gap";
+    case StatusReason::consented: return "consented";
+    case StatusReason::acquiesced: return "acquiesced";
+    case StatusReason::rss_gap: return "rss_gap";
+    case StatusReason::f2_accelerated: return "f2_accelerated";
+    case StatusReason::intrusion: return "intrusion";
+    case StatusReason::peer_lost: return "peer_lost";
+    case StatusReason::space_ahead_lost: return "space_ahead_lost";
+    case StatusReason::gave_up: return "gave_up";
+    case StatusReason::lane_reached: return "lane_reached";
+  }
+  return "unknown";
+}
+
+}  // namespace row

@@ -1,0 +1,97 @@
+#include "row/protocol/responder.hpp"
+
+#include "row/core/areas.hpp"
+
+namespace row {
+
+const char* to_string(Answer a) noexcept {
+  switch (a) {
+    case Answer::consent: return "consent";
+    case Answer::reject: return "reject";
+    case Answer::silent_consent: return "silent_consent";
+    case Answer::silent_reject: return "silent_reject";
+  }
+  return "unknown";
+}
+
+RejectReason ResponderPolicy::reject_reason(const MergeRequest&, const ResponderContext& c) const {
+  return request_is_safe(c) ? RejectReason::policy : RejectReason::unsafe_gap;
+}
+
+bool request_is_safe(const ResponderContext& c) noexcept {
+  if (!c.requester_speed_mps || !c.gap_to_requester_m) return false;
+  const auto forbidden = forbidden_f2(*c.requester_speed_mps, c.own_speed_mps, c.params);
+  return forbidden && *c.gap_to_requester_m >= *forbidden;
+}
+
+Answer RationalResponder::answer(const MergeRequest&, const ResponderContext& c, Rng&) {
+  return request_is_safe(c) ? Answer::consent : Answer::reject;
+}
+
+Answer ProbabilisticResponder::answer(const MergeRequest&, const ResponderContext& c, Rng& rng) {
+  // Draw first, so that the random stream does not depend on the geometry.
+  const bool willing = rng.bernoulli(p_);
+  return willing && request_is_safe(c) ? Answer::consent : Answer::reject;
+}
+
+RejectReason ProbabilisticResponder::reject_reason(const MergeRequest& r, const ResponderContext& c) const {
+  return ResponderPolicy::reject_reason(r, c);
+}
+
+Answer HumanLikeResponder::answer(const MergeRequest&, const ResponderContext&, Rng& rng) {
+  return rng.bernoulli(p_) ? Answer::silent_consent : Answer::silent_reject;
+}
+
+ResponderEndpoint::ResponderEndpoint(VehicleId self, std::unique_ptr<ResponderPolicy> policy)
+    : self_(std::move(self)), policy_(std::move(policy)) {}
+
+std::optional<MergeResponse> ResponderEndpoint::on_request(const MergeRequest& request, const ResponderContext& context,
+                                                           Time now, Rng& rng) {
+  if (request.to != self_) {
+    ++stats_.not_addressed;
+    return std::nullopt;
+  }
+  const auto key = std::make_pair(request.from, request.request_id);
+  if (auto it = answered_.find(key); it != answered_.end()) {
+    ++stats_.duplicates;
+    last_answer_ = it->second.first;
+    return it->second.second;
+  }
+  Answer answer;
+  RejectReason reason = RejectReason::none;
+  if (granted_to_ && *granted_to_ != request.from) {
+    ++stats_.busy;
+    answer = Answer::reject;
+    reason = RejectReason::busy;
+  } else {
+    answer = policy_->answer(request, context, rng);
+    if (answer == Answer::reject) reason = policy_->reject_reason(request, context);
+  }
+  if (answer == Answer::consent || answer == Answer::silent_consent) granted_to_ = request.from;
+  ++stats_.answered;
+  last_answer_ = answer;
+
+  std::optional<MergeResponse> response;
+  if (answer == Answer::consent || answer == Answer::reject) {
+    MergeResponse r;
+    r.request_id = request.request_id;
+    r.from = self_;
+    r.to = request.from;
+    r.decision = answer == Answer::consent ? Decision::consent : Decision::reject;
+    r.reason = reason;
+    r.sent_at = now;
+    response = r;
+  }
+  answered_.emplace(key, std::make_pair(answer, response));
+  return response;
+}
+
+void ResponderEndpoint::on_status(const MergeStatus& status) {
+  if (status.phase != MergePhase::started) release(status.vehicle);
+}
+
+void ResponderEndpoint::release(const VehicleId& vehicle) {
+  if (granted_to_ && *granted_to_ == vehicle) granted_to_.reset();
+}
+
+}  // namespace row

@@ -1,0 +1,52 @@
+#include "row/transport/transport.hpp"
+
+#include <numeric>
+#include <utility>
+
+#include "row/transport/backend_factory.hpp"
+
+namespace row::transport {
+
+std::uint64_t TransportStats::refused_total() const noexcept {
+  return std::accumulate(refused.begin(), refused.end(), std::uint64_t{0});
+}
+
+Transport::Transport(std::unique_ptr<Backend> backend, std::shared_ptr<IncomingQueue> queue, ValidationLimits limits)
+    : backend_(std::move(backend)), queue_(std::move(queue)), limits_(limits) {}
+
+TransportOrError Transport::open(std::string_view vendor, const BackendConfig& config, std::shared_ptr<InprocBus> bus,
+                                 ValidationLimits limits) {
+  auto queue = std::make_shared<IncomingQueue>();
+  auto made = make_backend(vendor, config, queue, std::move(bus));
+  if (auto* error = std::get_if<Error>(&made)) return std::move(*error);
+  return std::make_unique<Transport>(std::move(std::get<std::unique_ptr<Backend>>(made)), std::move(queue), limits);
+}
+
+Status Transport::publish(const Message& message, Time now) {
+  if (validate(message, now, limits_)) {
+    ++stats_.refused_outgoing;
+    return Status::invalid_argument;
+  }
+  const Status s = backend_->write(message);
+  if (s == Status::ok) ++stats_.sent[static_cast<std::size_t>(topic_of(message))];
+  return s;
+}
+
+void Transport::drain(Time now, std::vector<Incoming>& out) {
+  scratch_.clear();
+  queue_->take(scratch_);
+  for (auto& item : scratch_) {
+    if (auto* message = std::get_if<Message>(&item)) {
+      if (auto refusal = validate(*message, now, limits_)) {
+        ++stats_.refused[static_cast<std::size_t>(*refusal)];
+        continue;
+      }
+      ++stats_.received[static_cast<std::size_t>(topic_of(*message))];
+    } else {
+      ++stats_.peer_events;
+    }
+    out.push_back(std::move(item));
+  }
+}
+
+}  // namespace row::transport
