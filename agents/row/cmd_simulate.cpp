@@ -64,7 +64,7 @@ void add_simulate(CLI::App& app, Context& context) {
       }
     }
     std::cout << "strategy " << o->strategy << ", flow " << o->flow << " veh/h, " << o->responder << " responders (p "
-              << std::defaultfloat << o->consent << std::fixed << "): " << completed << "/" << o->trials << " completed, mean time "
+              << std::defaultfloat << std::setprecision(3) << o->consent << std::fixed << std::setprecision(1) << "): " << completed << "/" << o->trials << " completed, mean time "
               << std::setprecision(1) << total_time / o->trials << " s, " << collided << " collisions\n";
     context.exit_code = collided > 0 ? 1 : 0;
   });

@@ -83,12 +83,15 @@ double adjustment_acceleration(const VehicleState& ego, LaneIndex origin, LaneIn
     Window w;
     w.speed = leader ? leader->state.speed_mps : (follower ? follower->state.speed_mps : lane_speed);
     const double v_merge = clamp_speed(w.speed, p);
-    if (leader) w.hi = leader->state.position_m - p.vehicle_length_m - front_requirement(v_merge, w.speed, rss, p);
-    if (follower) {
-      const bool was_refused = refused.count(follower->state.id) > 0;
-      w.lo = follower->state.position_m + p.vehicle_length_m +
-             rear_requirement(v_merge, follower->state.speed_mps, was_refused, rss, p);
-    }
+    // Beyond the horizon nothing is known: plan as if a vehicle stood just there, so that a gap is never chosen for
+    // room the ego cannot see (and the choice does not flip as vehicles cross the horizon).
+    const double leader_x = leader ? leader->state.position_m : ego.position_m + p.search_horizon_m;
+    const double leader_v = leader ? leader->state.speed_mps : w.speed;
+    w.hi = leader_x - p.vehicle_length_m - front_requirement(v_merge, leader_v, rss, p);
+    const double follower_x = follower ? follower->state.position_m : ego.position_m - p.search_horizon_m;
+    const double follower_v = follower ? follower->state.speed_mps : w.speed;
+    const bool was_refused = follower && refused.count(follower->state.id) > 0;
+    w.lo = follower_x + p.vehicle_length_m + rear_requirement(v_merge, follower_v, was_refused, rss, p);
     w.hi = std::min(w.hi, l1_limit_position);
     if (!(w.hi - w.lo >= 2.0 * kWindowMargin)) continue;
     const double target_position = std::clamp(ego.position_m, w.lo + kWindowMargin, w.hi - kWindowMargin);

@@ -1,0 +1,1 @@
+row_add_test(test_strategy test_strategy.cpp)

@@ -1,0 +1,158 @@
+// V_f2's side: one answer per request, duplicates answered alike, requests to others ignored, one owner at a time.
+#include <gtest/gtest.h>
+
+#include "row/core/areas.hpp"
+#include "row/protocol/responder.hpp"
+
+namespace row {
+namespace {
+
+using std::chrono::seconds;
+
+MergeRequest request(RequestId id, VehicleId from = "ego", VehicleId to = "f2") {
+  MergeRequest r;
+  r.request_id = id;
+  r.from = std::move(from);
+  r.to = std::move(to);
+  r.target_lane = 2;
+  return r;
+}
+
+// At 20 m/s each, F(f2,ego) = 20*1 + 400/(2*4.6667) - 400/12 = 29.524 m (Eq 6).
+ResponderContext context(double gap_m) {
+  ResponderContext c;
+  c.own_speed_mps = 20.0;
+  c.requester_speed_mps = 20.0;
+  c.gap_to_requester_m = gap_m;
+  return c;
+}
+
+TEST(RequestIsSafe, AtTheForbiddenBoundary) {
+  const double f = *forbidden_f2(20.0, 20.0, Params{});
+  EXPECT_TRUE(request_is_safe(context(f)));
+  EXPECT_FALSE(request_is_safe(context(f - 1e-9)));
+  ResponderContext unknown = context(50.0);
+  unknown.requester_speed_mps.reset();
+  EXPECT_FALSE(request_is_safe(unknown));
+}
+
+TEST(ResponderEndpoint, RationalConsentsToASafeRequestAndRejectsAnUnsafeOne) {
+  Rng rng(1);
+  ResponderEndpoint f2("f2", std::make_unique<RationalResponder>());
+  auto yes = f2.on_request(request(1), context(40.0), seconds{1}, rng);
+  ASSERT_TRUE(yes);
+  EXPECT_EQ(yes->decision, Decision::consent);
+  EXPECT_EQ(yes->from, "f2");
+  EXPECT_EQ(yes->to, "ego");
+  EXPECT_EQ(yes->request_id, 1U);
+  EXPECT_EQ(yes->sent_at, seconds{1});
+  EXPECT_EQ(f2.granted_to(), VehicleId("ego"));
+
+  ResponderEndpoint g2("f2", std::make_unique<RationalResponder>());
+  auto no = g2.on_request(request(1), context(10.0), seconds{1}, rng);
+  ASSERT_TRUE(no);
+  EXPECT_EQ(no->decision, Decision::reject);
+  EXPECT_EQ(no->reason, RejectReason::unsafe_gap);
+  EXPECT_FALSE(g2.granted_to());
+}
+
+TEST(ResponderEndpoint, DuplicateRequestGetsTheSameAnswer) {
+  Rng rng(3);
+  ResponderEndpoint f2("f2", std::make_unique<ProbabilisticResponder>(0.5));
+  std::vector<MergeResponse> first;
+  for (RequestId id = 1; id <= 20; ++id) first.push_back(*f2.on_request(request(id), context(40.0), seconds{1}, rng));
+  for (RequestId id = 1; id <= 20; ++id) {
+    auto again = f2.on_request(request(id), context(40.0), seconds{2}, rng);
+    ASSERT_TRUE(again);
+    EXPECT_EQ(*again, first[id - 1]) << "request " << id;  // same answer, same time stamp: a repeat, not a new one
+  }
+  EXPECT_EQ(f2.stats().duplicates, 20U);
+  EXPECT_EQ(f2.stats().answered, 20U);
+}
+
+TEST(ResponderEndpoint, RequestToAnotherVehicleIsIgnored) {
+  Rng rng(1);
+  ResponderEndpoint f2("f2", std::make_unique<RationalResponder>());
+  EXPECT_FALSE(f2.on_request(request(1, "ego", "someone_else"), context(40.0), seconds{1}, rng));
+  EXPECT_EQ(f2.stats().not_addressed, 1U);
+  EXPECT_FALSE(f2.last_answer());
+}
+
+TEST(ResponderEndpoint, OneOwnerAtATimeSecondRequesterIsBusy) {
+  Rng rng(1);
+  ResponderEndpoint f2("f2", std::make_unique<RationalResponder>());
+  ASSERT_EQ(f2.on_request(request(1, "a"), context(40.0), seconds{1}, rng)->decision, Decision::consent);
+  auto b = f2.on_request(request(1, "b"), context(40.0), seconds{1}, rng);
+  ASSERT_TRUE(b);
+  EXPECT_EQ(b->decision, Decision::reject);
+  EXPECT_EQ(b->reason, RejectReason::busy);
+  EXPECT_EQ(f2.stats().busy, 1U);
+
+  MergeStatus done;
+  done.vehicle = "a";
+  done.phase = MergePhase::completed;
+  f2.on_status(done);
+  EXPECT_FALSE(f2.granted_to());
+  EXPECT_EQ(f2.on_request(request(2, "b"), context(40.0), seconds{2}, rng)->decision, Decision::consent);
+}
+
+TEST(ResponderEndpoint, StartedStatusKeepsTheGrant) {
+  Rng rng(1);
+  ResponderEndpoint f2("f2", std::make_unique<RationalResponder>());
+  f2.on_request(request(1, "a"), context(40.0), seconds{1}, rng);
+  MergeStatus started;
+  started.vehicle = "a";
+  started.phase = MergePhase::started;
+  f2.on_status(started);
+  EXPECT_EQ(f2.granted_to(), VehicleId("a"));
+}
+
+TEST(ProbabilisticResponder, ConsentShareFollowsP) {
+  for (double p : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+    Rng rng(42);
+    ProbabilisticResponder policy(p);
+    int consents = 0;
+    constexpr int kDraws = 20000;
+    for (int i = 0; i < kDraws; ++i) consents += policy.answer(request(1), context(40.0), rng) == Answer::consent;
+    EXPECT_NEAR(consents / double(kDraws), p, 0.015) << "p = " << p;
+  }
+}
+
+TEST(ProbabilisticResponder, NeverConsentsToAnUnsafeRequest) {
+  Rng rng(42);
+  ProbabilisticResponder policy(1.0);
+  EXPECT_EQ(policy.answer(request(1), context(5.0), rng), Answer::reject);
+  EXPECT_EQ(policy.reject_reason(request(1), context(5.0)), RejectReason::unsafe_gap);
+  EXPECT_EQ(policy.reject_reason(request(1), context(50.0)), RejectReason::policy);
+}
+
+TEST(HumanLikeResponder, NeverSendsAMessage) {
+  Rng rng(9);
+  ResponderEndpoint f2("f2", std::make_unique<HumanLikeResponder>(0.5));
+  int silent_consents = 0;
+  for (RequestId id = 1; id <= 200; ++id) {
+    EXPECT_FALSE(f2.on_request(request(id, "ego" + std::to_string(id)), context(40.0), seconds{1}, rng));
+    ASSERT_TRUE(f2.last_answer());
+    EXPECT_TRUE(*f2.last_answer() == Answer::silent_consent || *f2.last_answer() == Answer::silent_reject);
+    if (*f2.last_answer() == Answer::silent_consent) {
+      ++silent_consents;
+      f2.release("ego" + std::to_string(id));
+    }
+  }
+  EXPECT_GT(silent_consents, 60);
+  EXPECT_LT(silent_consents, 140);
+}
+
+TEST(ResponderEndpoint, SameSeedSameAnswers) {
+  auto run = [] {
+    Rng rng(77);
+    ResponderEndpoint f2("f2", std::make_unique<ProbabilisticResponder>(0.5));
+    std::vector<Decision> out;
+    for (RequestId id = 1; id <= 50; ++id) out.push_back(f2.on_request(request(id), context(40.0), {}, rng)->decision);
+    return out;
+  };
+  EXPECT_EQ(run(), run());
+}
+
+}  // namespace
+}  // namespace row
