@@ -1,0 +1,31 @@
+row_add_test(test_validation test_validation.cpp LIBS row::transport)
+
+# The conformance suite: one executable, registered once per backend. DDS runs go through scripts/netns-run (a
+# network namespace of their own when root) and each gets a domain id of its own.
+add_executable(transport_probe transport_probe.cpp)
+target_link_libraries(transport_probe PRIVATE row::transport)
+row_set_warnings(transport_probe)
+add_executable(test_transport_conformance test_transport_conformance.cpp)
+target_link_libraries(test_transport_conformance PRIVATE row::transport GTest::gtest)
+row_set_warnings(test_transport_conformance)
+
+set(_netns ${PROJECT_SOURCE_DIR}/scripts/netns-run)
+function(row_add_conformance name vendor domain)
+  add_test(NAME transport_conformance.${name}
+           COMMAND ${_netns} $<TARGET_FILE:test_transport_conformance> --vendor=${vendor} --domain=${domain}
+                   --probe=$<TARGET_FILE:transport_probe> ${ARGN})
+  set_tests_properties(transport_conformance.${name} PROPERTIES LABELS "transport;${vendor}" TIMEOUT 240)
+endfunction()
+row_add_conformance(inproc inproc 61)
+if(ROW_WITH_CYCLONEDDS)
+  row_add_conformance(cyclonedds cyclonedds 62)
+endif()
+if(ROW_WITH_FASTDDS)
+  row_add_conformance(fastdds fastdds 63)
+endif()
+if(ROW_WITH_CYCLONEDDS AND ROW_WITH_FASTDDS)
+  row_add_conformance(cyclonedds_with_fastdds_peer cyclonedds 64 --peer-vendor=fastdds
+                      --gtest_filter=*Negotiation*:*Killed*)
+  row_add_conformance(fastdds_with_cyclonedds_peer fastdds 65 --peer-vendor=cyclonedds
+                      --gtest_filter=*Negotiation*:*Killed*)
+endif()

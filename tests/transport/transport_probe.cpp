@@ -1,0 +1,101 @@
+// A peer process for the transport conformance suite. It opens one backend and, by role:
+//   state      publishes its VehicleState at --rate Hz until killed (peer-loss tests);
+//   responder  publishes state and answers MergeRequests to --id with a rational ResponderEndpoint;
+//   requester  publishes state, asks --peer once, and exits 0 when the negotiation ends consented (1 otherwise).
+// Its clock is the wall clock since it started; the suite only checks what arrives, not when it was stamped.
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <thread>
+
+#include "row/protocol/requester.hpp"
+#include "row/protocol/responder.hpp"
+#include "row/transport/transport.hpp"
+
+namespace {
+
+std::string arg(int argc, char** argv, const char* name, const char* fallback) {
+  const std::size_t n = std::strlen(name);
+  for (int i = 1; i < argc; ++i) {
+    if (std::strncmp(argv[i], name, n) == 0 && argv[i][n] == '=') return argv[i] + n + 1;
+  }
+  return fallback;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace row;
+  using namespace std::chrono;
+  const std::string vendor = arg(argc, argv, "--vendor", "cyclonedds");
+  const std::string role = arg(argc, argv, "--role", "state");
+  const std::string id = arg(argc, argv, "--id", "probe");
+  const std::string peer = arg(argc, argv, "--peer", "suite");
+  const int domain = std::atoi(arg(argc, argv, "--domain", "0").c_str());
+  const double rate = std::atof(arg(argc, argv, "--rate", "20").c_str());
+  const double limit_s = std::atof(arg(argc, argv, "--limit", "30").c_str());
+
+  transport::BackendConfig config;
+  config.domain_id = domain;
+  config.participant_name = id;
+  auto opened = transport::Transport::open(vendor, config);
+  if (auto* e = std::get_if<transport::Error>(&opened)) {
+    std::fprintf(stderr, "probe: %s\n", e->message.c_str());
+    return 2;
+  }
+  auto& t = *std::get<std::unique_ptr<transport::Transport>>(opened);
+  const auto start = steady_clock::now();
+  auto now = [&] { return duration_cast<Time>(steady_clock::now() - start); };
+
+  ResponderEndpoint responder(id, std::make_unique<RationalResponder>());
+  std::optional<RequesterSession> session;
+  Rng rng(1);
+  VehicleState self;
+  self.id = id;
+  self.lane = 2;
+  self.target_lane = 2;
+  self.speed_mps = 20.0;
+  const auto period = duration_cast<nanoseconds>(duration<double>(1.0 / rate));
+  std::vector<transport::Incoming> in;
+  std::printf("ready\n");
+  std::fflush(stdout);
+  while (to_seconds(now()) < limit_s) {
+    self.stamp = now();
+    ++self.seq;
+    t.publish(self, now());
+    if (role == "requester" && !session && self.seq > 20) {  // let discovery settle for a second first
+      MergeRequest r;
+      r.request_id = 1;
+      r.from = id;
+      r.to = peer;
+      r.target_lane = 2;
+      r.sent_at = now();
+      session.emplace(r, seconds{3});
+      t.publish(r, now());
+    }
+    t.wait_for(period);
+    in.clear();
+    t.drain(now(), in);
+    for (const auto& item : in) {
+      const auto* m = std::get_if<Message>(&item);
+      if (!m) continue;
+      if (const auto* request = std::get_if<MergeRequest>(m); request && role == "responder") {
+        ResponderContext c;
+        c.own_speed_mps = 20.0;
+        c.requester_speed_mps = 20.0;
+        c.gap_to_requester_m = 50.0;
+        if (auto response = responder.on_request(*request, c, now(), rng)) t.publish(*response, now());
+      }
+      if (const auto* response = std::get_if<MergeResponse>(m); response && session) {
+        session->on_response(*response, now());
+      }
+    }
+    if (session && session->ended()) {
+      std::printf("negotiation %s\n", to_string(*session->end()));
+      return *session->end() == SessionEnd::consented ? 0 : 1;
+    }
+  }
+  return role == "requester" ? 1 : 0;
+}
