@@ -1,14 +1,21 @@
 #include "row/core/gap_acceptance.hpp"
 
+#include <cmath>
+
 #include "row/core/areas.hpp"
 
 namespace row {
 namespace {
 
+// Speeds within [0, v_max], gaps and accelerations finite: otherwise nothing can be judged and the gap is refused
+// (a comparison with NaN is false, so without this check a NaN gap would pass every row).
 bool scene_speeds_valid(const GapScene& s, const Params& p) {
   if (!speed_in_range(s.v_ego_mps, p)) return false;
   for (const auto* n : {&s.l1, &s.l2, &s.f2}) {
-    if (*n && !speed_in_range((*n)->speed_mps, p)) return false;
+    if (*n && (!speed_in_range((*n)->speed_mps, p) || !std::isfinite((*n)->gap_m) ||
+               !std::isfinite((*n)->accel_mps2))) {
+      return false;
+    }
   }
   return true;
 }

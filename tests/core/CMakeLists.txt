@@ -1,1 +1,7 @@
+row_add_test(test_params test_params.cpp)
+row_add_test(test_areas test_areas.cpp)
+row_add_test(test_gap_acceptance test_gap_acceptance.cpp)
+row_add_test(test_kinematics test_kinematics.cpp)
+row_add_test(test_random test_random.cpp)
+row_add_test(test_perception test_perception.cpp)
 row_add_test(test_strategy test_strategy.cpp)

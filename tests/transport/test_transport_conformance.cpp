@@ -320,6 +320,12 @@ class Child {
   }
   ~Child() { kill_and_reap(SIGKILL); }
   pid_t pid() const { return pid_; }
+  // The caller reaped the child with waitpid: remember how it ended.
+  void forget(int status) {
+    pid_ = -1;
+    exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  int exit_code() const { return exit_code_; }
   void kill_and_reap(int sig) {
     if (pid_ <= 0) return;
     ::kill(pid_, sig);
@@ -344,6 +350,7 @@ class Child {
 
  private:
   pid_t pid_ = -1;
+  int exit_code_ = -1;
 };
 
 std::vector<std::string> probe_args(const std::string& role, const std::string& id, const std::string& peer = "") {
@@ -398,9 +405,15 @@ TEST_F(Conformance, NegotiationWithAnotherProcessInBothRoles) {
     r.target_lane = 2;
     r.sent_at = now();
     RequesterSession session(r, seconds{3});
-    ASSERT_EQ(me->publish(r, now()), Status::ok);
+    // A request written before the peer's reader has matched is lost (volatile topic): the requester repeats it
+    // every 0.5 s within the window, and the responder answers a duplicate alike (docs/protocol.md).
+    auto last_sent = Clock::now() - seconds{1};
     got.clear();
     receive_until(*me, got, [&](const auto& in) {
+      if (Clock::now() - last_sent >= milliseconds{500}) {
+        EXPECT_EQ(me->publish(r, now()), Status::ok);
+        last_sent = Clock::now();
+      }
       for (const auto& resp : messages<MergeResponse>(in)) session.on_response(resp, now());
       return session.ended();
     }, seconds{3});
@@ -413,20 +426,21 @@ TEST_F(Conformance, NegotiationWithAnotherProcessInBothRoles) {
     std::vector<Incoming> got;
     bool answered = false;
     receive_until(*me, got, [&](const auto& in) {
+      answered = false;  // answer every copy of the request: the probe repeats it until it hears us
       for (const auto& req : messages<MergeRequest>(in)) {
-        if (answered || req.to != "suite") continue;
+        if (req.to != "suite") continue;
         MergeResponse yes;
         yes.request_id = req.request_id;
         yes.from = "suite";
         yes.to = req.from;
         yes.decision = Decision::consent;
         yes.sent_at = now();
-        answered = me->publish(yes, now()) == Status::ok;
+        answered = me->publish(yes, now()) == Status::ok || answered;
       }
-      return answered;
-    }, seconds{15});
-    ASSERT_TRUE(answered) << "the probe's request never arrived";
-    EXPECT_EQ(requester.wait_exit(seconds{10}), 0) << "the probe did not see its negotiation consented";
+      int status = 0;
+      return ::waitpid(requester.pid(), &status, WNOHANG) == requester.pid() ? (requester.forget(status), true) : false;
+    }, seconds{25});
+    EXPECT_EQ(requester.exit_code(), 0) << "the probe did not see its negotiation consented";
   }
 }
 

@@ -65,15 +65,17 @@ int main(int argc, char** argv) {
     self.stamp = now();
     ++self.seq;
     t.publish(self, now());
-    if (role == "requester" && !session && self.seq > 20) {  // let discovery settle for a second first
+    // Ask after a second of discovery; repeat the request every 0.5 s while the session is open (a copy written
+    // before the peer's reader matched is lost), with a fresh window each second attempt.
+    if (role == "requester" && self.seq > 20 && self.seq % 10 == 0 && (!session || !session->ended())) {
       MergeRequest r;
       r.request_id = 1;
       r.from = id;
       r.to = peer;
       r.target_lane = 2;
       r.sent_at = now();
-      session.emplace(r, seconds{3});
-      t.publish(r, now());
+      if (!session || session->next_deadline() <= now() + seconds{1}) session.emplace(r, seconds{3});
+      t.publish(session->request(), now());
     }
     t.wait_for(period);
     in.clear();

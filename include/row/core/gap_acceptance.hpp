@@ -33,7 +33,7 @@ struct GapScene {
 
 /// The conditions of Eq 2, Eq 3 and the RSS rule, each named by what failing it means.
 enum class GapCondition : std::uint8_t {
-  invalid_speed = 0,     ///< A speed is outside [0, v_max]: nothing can be judged, the gap is refused.
+  invalid_speed = 0,     ///< A speed outside [0, v_max], or a gap/acceleration not finite: the gap is refused.
   l1_forbidden,          ///< d(ego,l1) < F(l1,ego)  (Eq 2/3, row 1)
   l2_forbidden,          ///< d(ego,l2) < F(l2,ego)  (Eq 2/3, row 2)
   f2_negotiable,         ///< d(ego,f2) < F+N: the ego would enter f2's negotiable area (Eq 2, row 3)

@@ -1,0 +1,49 @@
+#pragma once
+/// @file
+/// @brief What a reader's DATA_AVAILABLE listener does: take every sample, convert it, push it to the queue, and on
+/// vehicle_state turn instance life-cycle into PeerEvents.
+///
+/// Peer events (vehicle_state only), per vehicle id (the instance key):
+/// - the first valid sample of an id not currently alive is preceded by PeerEvent{id, true};
+/// - a sample (valid or not) whose instance state is NOT_ALIVE_NO_WRITERS or NOT_ALIVE_DISPOSED is followed by
+///   PeerEvent{id, false} if the id was alive. NO_WRITERS comes when the peer's writer liveliness lease expires (a
+///   killed or frozen process) and DISPOSED when it deletes its writer (a clean exit).
+/// So alive/lost events of one id alternate, starting with alive, as those of the inproc backend do.
+
+#include <dds/dds.h>
+
+#include <memory>
+#include <mutex>
+#include <set>
+
+#include "row/transport/backend.hpp"
+
+namespace row::transport::cyclonedds {
+
+/// @brief The per-reader state a listener callback needs. Must outlive its reader (the backend deletes the
+/// participant, which waits for running callbacks, before destroying these).
+class ReaderListener {
+ public:
+  ReaderListener(Topic topic, std::shared_ptr<IncomingQueue> queue) noexcept;
+
+  /// @brief Takes every available sample of `reader` (loaned, no copies but the conversion) and pushes the messages
+  /// and peer events. Called on Cyclone's delivery threads; never throws (an allocation failure drops the sample).
+  void on_data_available(dds_entity_t reader) noexcept;
+
+  /// @return a Cyclone listener whose DATA_AVAILABLE calls this->on_data_available, or null when Cyclone cannot
+  ///         allocate. The caller deletes it (dds_delete_listener) after creating the reader.
+  dds_listener_t* make_dds_listener() noexcept;
+
+ private:
+  /// @brief Handles one taken sample.
+  void handle(const void* sample, const dds_sample_info_t& info);
+  /// @brief Handles one vehicle_state sample: PeerEvents around the message.
+  void handle_vehicle_state(const void* sample, const dds_sample_info_t& info);
+
+  Topic topic_;
+  std::shared_ptr<IncomingQueue> queue_;
+  std::mutex mutex_;                // guards alive_peers_ (callbacks may run on more than one Cyclone thread)
+  std::set<VehicleId> alive_peers_;  // vehicle ids announced alive and not lost since
+};
+
+}  // namespace row::transport::cyclonedds

@@ -1,0 +1,49 @@
+#pragma once
+/// @file
+/// @brief The project's QoS (row::transport::qos_of and BackendConfig) as Cyclone QoS objects.
+///
+/// | project                      | Cyclone                                                               |
+/// |------------------------------|-----------------------------------------------------------------------|
+/// | TopicQos::reliable           | RELIABILITY RELIABLE (max blocking 100 ms) / BEST_EFFORT              |
+/// | TopicQos::transient_local    | DURABILITY TRANSIENT_LOCAL / VOLATILE                                 |
+/// | TopicQos::depth              | HISTORY KEEP_LAST depth; RESOURCE_LIMITS max_samples_per_instance     |
+/// | BackendConfig::max_instances | RESOURCE_LIMITS max_instances (max_samples unlimited)                 |
+/// | liveliness_lease             | vehicle_state writers: LIVELINESS AUTOMATIC, lease                    |
+/// | (the inproc semantics)       | IGNORELOCAL PARTICIPANT: a backend does not hear its own samples      |
+///
+/// Readers request the default LIVELINESS (automatic, infinite lease), which every writer's offer satisfies: peers
+/// configured with different leases still match. Writers keep Cyclone's default autodispose on deletion, so a peer
+/// that closes cleanly is seen as NOT_ALIVE_DISPOSED at once.
+
+#include <dds/dds.h>
+
+#include <memory>
+
+#include "row/transport/backend.hpp"
+
+namespace row::transport::cyclonedds {
+
+/// Deletes a dds_qos_t.
+struct QosDeleter {
+  void operator()(dds_qos_t* qos) const noexcept { dds_delete_qos(qos); }
+};
+/// An owned Cyclone QoS object.
+using QosPtr = std::unique_ptr<dds_qos_t, QosDeleter>;
+
+/// @return the QoS of topic `t`'s DDS topic (reliability, durability, history, resource limits); null only when
+///         Cyclone cannot allocate. Allocates; thread-safe.
+QosPtr make_topic_qos(Topic t, const BackendConfig& config);
+
+/// @return the QoS of topic `t`'s writer: the topic QoS plus liveliness (vehicle_state) and ignore-local; null only
+///         when Cyclone cannot allocate. Allocates; thread-safe.
+QosPtr make_writer_qos(Topic t, const BackendConfig& config);
+
+/// @return the QoS of topic `t`'s reader: the topic QoS plus ignore-local; null only when Cyclone cannot allocate.
+///         Allocates; thread-safe.
+QosPtr make_reader_qos(Topic t, const BackendConfig& config);
+
+/// @return the participant QoS: USER_DATA carries config.participant_name (shown by Cyclone's tools). Null only when
+///         Cyclone cannot allocate. Allocates; thread-safe.
+QosPtr make_participant_qos(const BackendConfig& config);
+
+}  // namespace row::transport::cyclonedds

@@ -1,0 +1,184 @@
+#include "fastdds_backend.hpp"
+
+#include <array>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <optional>
+#include <string>
+#include <utility>
+
+#include "guarded_type.hpp"
+#include "participant_setup.hpp"
+#include "reader_listener.hpp"
+#include "row_fastdds_wire/messagesPubSubTypes.h"
+#include "status_mapping.hpp"
+#include "topic_qos.hpp"
+#include "wire_conversion.hpp"
+
+namespace row::transport::fastdds {
+namespace dds = eprosima::fastdds::dds;
+using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
+
+namespace {
+
+/// The largest domain id whose RTPS ports (7400 + 250 * id + offsets) still fit in 16 bits.
+constexpr int max_domain_id = 232;
+/// Caps max_instances so that max_instances * depth stays far inside the int32 Fast DDS uses.
+constexpr std::int32_t max_instances_limit = 1 << 20;
+
+/// @return every Topic, in enum order.
+constexpr std::array<Topic, topic_count> all_topics{Topic::vehicle_state, Topic::merge_intent,  Topic::merge_request,
+                                                    Topic::merge_response, Topic::merge_status, Topic::clock_tick,
+                                                    Topic::step_report};
+
+/// @return the type support (fastddsgen's PubSubType) of a topic's wire type.
+dds::TypeSupport type_support(Topic topic) {
+  switch (topic) {
+    case Topic::vehicle_state: return dds::TypeSupport(new GuardedType<wire::VehicleStatePubSubType>());
+    case Topic::merge_intent: return dds::TypeSupport(new GuardedType<wire::MergeIntentPubSubType>());
+    case Topic::merge_request: return dds::TypeSupport(new GuardedType<wire::MergeRequestPubSubType>());
+    case Topic::merge_response: return dds::TypeSupport(new GuardedType<wire::MergeResponsePubSubType>());
+    case Topic::merge_status: return dds::TypeSupport(new GuardedType<wire::MergeStatusPubSubType>());
+    case Topic::clock_tick: return dds::TypeSupport(new GuardedType<wire::ClockTickPubSubType>());
+    case Topic::step_report: return dds::TypeSupport(new GuardedType<wire::StepReportPubSubType>());
+  }
+  return dds::TypeSupport();
+}
+
+/// @return an Error when `config` or `queue` cannot make a backend, else nothing.
+std::optional<Error> check_arguments(const BackendConfig& config, const IncomingQueue* queue) {
+  if (queue == nullptr) return Error{Status::invalid_argument, "fastdds: no incoming queue"};
+  if (config.domain_id < 0 || config.domain_id > max_domain_id) {
+    return Error{Status::invalid_argument,
+                 "fastdds: domain_id " + std::to_string(config.domain_id) + " is outside 0.." +
+                     std::to_string(max_domain_id)};
+  }
+  if (config.max_instances <= 0 || config.max_instances > max_instances_limit) {
+    return Error{Status::invalid_argument,
+                 "fastdds: max_instances must be in 1.." + std::to_string(max_instances_limit)};
+  }
+  if (config.liveliness_lease.count() <= 0) {
+    return Error{Status::invalid_argument, "fastdds: liveliness_lease must be positive"};
+  }
+  for (Topic t : config.subscriptions) {
+    if (static_cast<std::size_t>(t) >= topic_count) {
+      return Error{Status::invalid_argument, "fastdds: a subscription names no topic"};
+    }
+  }
+  return std::nullopt;
+}
+
+/// @return one flag per topic: whether `subscriptions` (empty: all) asks for a reader.
+std::array<bool, topic_count> subscribed_topics(const std::vector<Topic>& subscriptions) {
+  std::array<bool, topic_count> wanted{};
+  for (Topic t : all_topics) wanted[static_cast<std::size_t>(t)] = subscriptions.empty();
+  for (Topic t : subscriptions) wanted[static_cast<std::size_t>(t)] = true;
+  return wanted;
+}
+
+/// One participant with a writer for every topic and the subscribed readers.
+class FastddsBackend final : public Backend {
+ public:
+  explicit FastddsBackend(std::shared_ptr<IncomingQueue> queue) : queue_(std::move(queue)) {}
+
+  /// Deletes every entity (which stops every listener callback), then the participant; the listeners go last.
+  ~FastddsBackend() override {
+    if (participant_ == nullptr) return;
+    (void)participant_->delete_contained_entities();
+    (void)dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  }
+  FastddsBackend(const FastddsBackend&) = delete;
+  FastddsBackend& operator=(const FastddsBackend&) = delete;
+
+  /// @brief Creates the participant and its entities.
+  /// @return nothing on success, else why it failed (the destructor then deletes what was made).
+  std::optional<Error> open(const BackendConfig& config, const dds::DomainParticipantQos& participant_qos);
+
+  Status write(const Message& message) override {
+    dds::DataWriter* writer = writers_[message.index()];
+    if (writer == nullptr) return Status::not_supported;
+    if (!key_fits(message)) return Status::invalid_argument;
+    return std::visit(
+        [writer](const auto& value) {
+          auto sample = to_wire(value);
+          return to_status(writer->write(&sample, dds::HANDLE_NIL));
+        },
+        message);
+  }
+
+  const char* vendor() const noexcept override { return "fastdds"; }
+
+ private:
+  /// @return nothing, or why the type, topic and writer of `topic` (and its reader if `with_reader`) failed.
+  std::optional<Error> open_topic(Topic topic, const BackendConfig& config, bool with_reader);
+
+  std::shared_ptr<IncomingQueue> queue_;
+  std::array<std::unique_ptr<ReaderListener>, topic_count> listeners_;  // outlive the readers (see destructor)
+  dds::DomainParticipant* participant_ = nullptr;
+  dds::Publisher* publisher_ = nullptr;
+  dds::Subscriber* subscriber_ = nullptr;
+  std::array<dds::DataWriter*, topic_count> writers_{};
+};
+
+std::optional<Error> FastddsBackend::open(const BackendConfig& config,
+                                          const dds::DomainParticipantQos& participant_qos) {
+  participant_ = dds::DomainParticipantFactory::get_instance()->create_participant(
+      static_cast<dds::DomainId_t>(config.domain_id), participant_qos, nullptr, dds::StatusMask::none());
+  if (participant_ == nullptr) {
+    return Error{Status::unavailable,
+                 "fastdds: could not create a participant on domain " + std::to_string(config.domain_id)};
+  }
+  publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT, nullptr, dds::StatusMask::none());
+  subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT, nullptr, dds::StatusMask::none());
+  if (publisher_ == nullptr || subscriber_ == nullptr) {
+    return Error{Status::vendor_error, "fastdds: could not create the publisher or the subscriber"};
+  }
+  const std::array<bool, topic_count> wanted = subscribed_topics(config.subscriptions);
+  for (Topic t : all_topics) {
+    if (auto error = open_topic(t, config, wanted[static_cast<std::size_t>(t)])) return error;
+  }
+  return std::nullopt;
+}
+
+std::optional<Error> FastddsBackend::open_topic(Topic topic, const BackendConfig& config, bool with_reader) {
+  const std::string name = topic_name(topic);
+  dds::TypeSupport type = type_support(topic);
+  const std::string type_name = type.get_type_name();
+  if (const ReturnCode rc = participant_->register_type(type); rc != ReturnCode::RETCODE_OK) {
+    return Error{Status::vendor_error, "fastdds: could not register type " + type_name + " (" +
+                                           to_string(to_status(rc)) + ")"};
+  }
+  dds::Topic* dds_topic = participant_->create_topic(name, type_name, dds::TOPIC_QOS_DEFAULT);
+  if (dds_topic == nullptr) return Error{Status::vendor_error, "fastdds: could not create topic " + name};
+
+  const std::size_t index = static_cast<std::size_t>(topic);
+  writers_[index] = publisher_->create_datawriter(dds_topic, writer_qos(topic, config), nullptr,
+                                                  dds::StatusMask::none());
+  if (writers_[index] == nullptr) return Error{Status::vendor_error, "fastdds: could not create the writer of " + name};
+  if (!with_reader) return std::nullopt;
+
+  listeners_[index] = std::make_unique<ReaderListener>(topic, participant_->guid().guidPrefix, queue_);
+  dds::DataReader* reader = subscriber_->create_datareader(dds_topic, reader_qos(topic, config), listeners_[index].get(),
+                                                           listeners_[index]->status_mask());
+  if (reader == nullptr) return Error{Status::vendor_error, "fastdds: could not create the reader of " + name};
+  return std::nullopt;
+}
+
+}  // namespace
+
+BackendOrError make_backend(const BackendConfig& config, std::shared_ptr<IncomingQueue> queue) {
+  if (auto error = check_arguments(config, queue.get())) return *error;
+  auto qos = participant_qos(config);
+  if (auto* error = std::get_if<Error>(&qos)) return *error;
+  auto backend = std::make_unique<FastddsBackend>(std::move(queue));
+  if (auto error = backend->open(config, std::get<dds::DomainParticipantQos>(qos))) return *error;
+  return std::unique_ptr<Backend>(std::move(backend));
+}
+
+}  // namespace row::transport::fastdds

@@ -1,0 +1,56 @@
+#pragma once
+/// @file
+/// @brief The listener of one topic's reader: takes every sample, converts it and pushes it into the queue; on the
+/// vehicle_state reader it also turns instance and writer liveliness changes into PeerEvents.
+
+#include <fastdds/dds/core/status/StatusMask.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/rtps/common/GuidPrefix_t.hpp>
+#include <memory>
+#include <mutex>
+
+#include "peer_tracker.hpp"
+#include "row/transport/backend.hpp"
+
+namespace row::transport::fastdds {
+
+/// Called by Fast DDS threads (receive and event threads); the callbacks serialise on an internal mutex, so a
+/// PeerEvent{id, true} always precedes the first state of that peer in the queue and a loss is reported once.
+class ReaderListener final : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  /// @param topic the topic of the reader this listener is attached to.
+  /// @param own the GUID prefix of the backend's own participant: its samples are not delivered.
+  /// @param queue where decoded samples and peer events go; not null.
+  ReaderListener(Topic topic, const eprosima::fastrtps::rtps::GuidPrefix_t& own, std::shared_ptr<IncomingQueue> queue);
+
+  /// Takes every available sample (valid ones are pushed; on vehicle_state, dispose/unregister become losses).
+  void on_data_available(eprosima::fastdds::dds::DataReader* reader) override;
+  /// vehicle_state: a writer that lost its liveliness loses every vehicle it alone wrote.
+  void on_liveliness_changed(eprosima::fastdds::dds::DataReader* reader,
+                             const eprosima::fastdds::dds::LivelinessChangedStatus& status) override;
+  /// vehicle_state: a writer that left (deleted, or its participant's lease expired) counts as lost too.
+  void on_subscription_matched(eprosima::fastdds::dds::DataReader* reader,
+                               const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) override;
+
+  /// @return the status mask the reader should be created with for this listener's topic.
+  eprosima::fastdds::dds::StatusMask status_mask() const;
+
+ private:
+  /// Takes and delivers every sample of a topic whose wire type is `Wire`.
+  template <typename Wire>
+  void drain(eprosima::fastdds::dds::DataReader& reader);
+  /// Takes and delivers the vehicle_state samples, with the peer bookkeeping.
+  void drain_vehicle_state(eprosima::fastdds::dds::DataReader& reader);
+  /// @return true when `publication` is a writer of this backend's own participant.
+  bool from_self(const eprosima::fastdds::dds::InstanceHandle_t& publication) const;
+  /// Reports every vehicle that `writer` alone kept alive as lost.
+  void writer_lost(const eprosima::fastdds::dds::InstanceHandle_t& writer);
+
+  Topic topic_;
+  eprosima::fastrtps::rtps::GuidPrefix_t own_;
+  std::shared_ptr<IncomingQueue> queue_;
+  std::mutex mutex_;    // serialises the callbacks (taken before the queue's own lock, never the other way round)
+  PeerTracker peers_;   // vehicle_state only
+};
+
+}  // namespace row::transport::fastdds
