@@ -26,6 +26,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 add_subdirectory(src/core)
 add_subdirectory(src/sim)
 add_subdirectory(src/transport)
+add_subdirectory(src/scenario)
+add_subdirectory(src/fleet)
 add_subdirectory(agents)
 
 if(BUILD_TESTING)

@@ -11,5 +11,8 @@ struct Context {
 
 void add_areas(CLI::App& app, Context& context);
 void add_simulate(CLI::App& app, Context& context);
+void add_vehicle(CLI::App& app, Context& context);
+void add_fleet(CLI::App& app, Context& context);
+void add_scenario(CLI::App& app, Context& context);
 
 }  // namespace row::cli

@@ -7,6 +7,9 @@ int main(int argc, char** argv) {
   row::cli::Context context;
   row::cli::add_areas(app, context);
   row::cli::add_simulate(app, context);
+  row::cli::add_scenario(app, context);
+  row::cli::add_vehicle(app, context);
+  row::cli::add_fleet(app, context);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -2,8 +2,9 @@
 # No DDS, no clock, no threads, no I/O: it builds and tests with Eigen alone.
 add_library(row_core STATIC
   params.cpp areas.cpp gap_acceptance.cpp kinematics.cpp perception.cpp
-  strategy_parts.cpp merging_base.cpp new_strategy.cpp vehicle.cpp
+  strategy_parts.cpp merging_base.cpp new_strategy.cpp vehicle.cpp referee.cpp
   ${PROJECT_SOURCE_DIR}/src/protocol/messages.cpp
+  ${PROJECT_SOURCE_DIR}/src/protocol/message_text.cpp
   ${PROJECT_SOURCE_DIR}/src/protocol/requester.cpp
   ${PROJECT_SOURCE_DIR}/src/protocol/responder.cpp)
 add_library(row::core ALIAS row_core)

@@ -35,6 +35,7 @@ void MergingBase::send_intent(const StrategyInput& in, bool active, StrategyOutp
   i.to_lane = setup_.target_lane;
   i.since = intent_since_.value_or(in.now);
   i.active = active;
+  i.stamp = in.now;
   out.send.emplace_back(i);
 }
 

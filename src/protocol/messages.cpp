@@ -10,8 +10,8 @@ bool operator==(const VehicleState& a, const VehicleState& b) noexcept {
                                                   b.speed_mps, b.accel_mps2, b.lateral_progress);
 }
 bool operator==(const MergeIntent& a, const MergeIntent& b) noexcept {
-  return std::tie(a.vehicle, a.from_lane, a.to_lane, a.since, a.active) ==
-         std::tie(b.vehicle, b.from_lane, b.to_lane, b.since, b.active);
+  return std::tie(a.vehicle, a.from_lane, a.to_lane, a.since, a.active, a.stamp) ==
+         std::tie(b.vehicle, b.from_lane, b.to_lane, b.since, b.active, b.stamp);
 }
 bool operator==(const MergeRequest& a, const MergeRequest& b) noexcept {
   return std::tie(a.version, a.request_id, a.from, a.to, a.target_lane, a.sent_at, a.gap_m) ==

@@ -1,27 +1,10 @@
 #include "row/sim/world.hpp"
 
 #include <algorithm>
-#include <cmath>
 
-#include "row/core/perception.hpp"
+#include "row/protocol/message_text.hpp"
 
 namespace row::sim {
-
-std::vector<Collision> find_collisions(const std::vector<VehicleState>& states, Time now, const Params& p) {
-  std::vector<Collision> out;
-  for (std::size_t i = 0; i < states.size(); ++i) {
-    for (std::size_t j = i + 1; j < states.size(); ++j) {
-      const VehicleState& a = states[i];
-      const VehicleState& b = states[j];
-      if (std::abs(a.position_m - b.position_m) >= p.vehicle_length_m) continue;
-      const bool share_lane = occupies_lane(a, b.lane) || occupies_lane(a, b.target_lane) || occupies_lane(b, a.lane);
-      if (!share_lane) continue;
-      const bool a_behind = a.position_m < b.position_m || (a.position_m == b.position_m && a.id < b.id);
-      out.push_back(a_behind ? Collision{a.id, b.id, now} : Collision{b.id, a.id, now});
-    }
-  }
-  return out;
-}
 
 World::World(const Params& params, Duration step) : params_(params), step_(step) {}
 
@@ -54,6 +37,7 @@ void World::step() {
     for (const auto& m : in_flight_) {
       if (sender_of(m) != v->setup().id) inbox.push_back(m);
     }
+    std::sort(inbox.begin(), inbox.end(), canonical_less);  // the order a lockstep fleet delivers them in
     v->step(now_, step_, perception_, inbox, sent);
   }
   for (const auto& m : sent) {

@@ -240,7 +240,7 @@ TEST_P(F2AcceleratesTest, PartlyInWithoutSpaceAheadReturnsWithEq10) {
 
 INSTANTIATE_TEST_SUITE_P(BothStrategies, F2AcceleratesTest,
                          ::testing::Values(StrategyKind::new_strategy, StrategyKind::rss),
-                         [](const auto& info) { return std::string(to_string(info.param)); });
+                         [](const auto& param_info) { return std::string(to_string(param_info.param)); });
 
 TEST_F(StrategyTest, CompletesWhenTheTargetLaneIsReached) {
   make(StrategyKind::new_strategy);

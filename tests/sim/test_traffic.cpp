@@ -18,8 +18,9 @@ TEST(GenerateTraffic, MeanHeadwayMatchesTheFlow) {
     const auto v = generate_traffic(spec, Params{}, rng);
     ASSERT_GT(v.size(), 1000U);
     const double mean_spacing = (v.front().position_m - v.back().position_m) / double(v.size() - 1);
-    // E(h) = 3600 / lambda (Eq 9); spacing = h * 20 m/s. The minimum spacing lengthens a few headways: +2%.
-    EXPECT_NEAR(mean_spacing / spec.speed_mps, 3600.0 / flow, 0.03 * 3600.0 / flow) << flow;
+    // E(h) = 3600 / lambda (Eq 9); spacing = h * 20 m/s. The minimum spacing (16.5 m, 0.83 s) lengthens the
+    // shortest headways, which raises the mean by a few per cent at high flows.
+    EXPECT_NEAR(mean_spacing / spec.speed_mps, 3600.0 / flow, 0.05 * 3600.0 / flow) << flow;
   }
 }
 
@@ -31,7 +32,8 @@ TEST(GenerateTraffic, FrontToBackWithinRangeNoOverlap) {
   EXPECT_LE(v.front().position_m, spec.to_m);
   EXPECT_GE(v.back().position_m, spec.from_m);
   for (std::size_t i = 1; i < v.size(); ++i) {
-    EXPECT_GE(v[i - 1].position_m - v[i].position_m, Params{}.vehicle_length_m + 1.0 - 1e-9);
+    // Nobody starts inside the forbidden area ahead: at 20 m/s F = 11.524 m (Eq 1-1, rho 0.1 s).
+    EXPECT_GE(v[i - 1].position_m - v[i].position_m, Params{}.vehicle_length_m + 11.5238);
     EXPECT_EQ(v[i].lane, spec.lane);
     EXPECT_EQ(v[i].id, "t" + std::to_string(i));
   }

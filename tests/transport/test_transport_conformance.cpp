@@ -37,9 +37,9 @@ using Clock = std::chrono::steady_clock;
 using std::chrono::milliseconds;
 using std::chrono::seconds;
 
-// The suite's notion of "now" for validation: wall time since the suite started (stamps are written the same way).
-const Clock::time_point g_start = Clock::now();
-Time now() { return std::chrono::duration_cast<Time>(Clock::now() - g_start); }
+// The suite's notion of "now", shared with the probe processes: the host's monotonic clock (CLOCK_MONOTONIC is one
+// clock for every process of the host), so stamps written by one are judged fairly by the other's validation.
+Time now() { return std::chrono::duration_cast<Time>(Clock::now().time_since_epoch()); }
 
 class Conformance : public ::testing::Test {
  protected:
@@ -127,7 +127,7 @@ TEST_F(Conformance, EveryMessageTypeArrivesWithEveryField) {
   await_match(*a, *b);
   std::vector<Message> sent;
   sent.emplace_back(state("alice", 7));
-  sent.emplace_back(MergeIntent{"alice", 1, 2, now() - seconds{1}, true});
+  sent.emplace_back(MergeIntent{"alice", 1, 2, now() - seconds{1}, true, now()});
   MergeRequest rq;
   rq.request_id = 0xFFFFFFFFFFULL;
   rq.from = "alice";

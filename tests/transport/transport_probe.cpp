@@ -2,7 +2,7 @@
 //   state      publishes its VehicleState at --rate Hz until killed (peer-loss tests);
 //   responder  publishes state and answers MergeRequests to --id with a rational ResponderEndpoint;
 //   requester  publishes state, asks --peer once, and exits 0 when the negotiation ends consented (1 otherwise).
-// Its clock is the wall clock since it started; the suite only checks what arrives, not when it was stamped.
+// It stamps with the host's monotonic clock, as the suite does.
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -47,7 +47,9 @@ int main(int argc, char** argv) {
   }
   auto& t = *std::get<std::unique_ptr<transport::Transport>>(opened);
   const auto start = steady_clock::now();
-  auto now = [&] { return duration_cast<Time>(steady_clock::now() - start); };
+  // Stamps on the host's monotonic clock, the same clock as the suite's (validation compares the two).
+  auto now = [] { return duration_cast<Time>(steady_clock::now().time_since_epoch()); };
+  auto elapsed_s = [&] { return duration<double>(steady_clock::now() - start).count(); };
 
   ResponderEndpoint responder(id, std::make_unique<RationalResponder>());
   std::optional<RequesterSession> session;
@@ -61,7 +63,7 @@ int main(int argc, char** argv) {
   std::vector<transport::Incoming> in;
   std::printf("ready\n");
   std::fflush(stdout);
-  while (to_seconds(now()) < limit_s) {
+  while (elapsed_s() < limit_s) {
     self.stamp = now();
     ++self.seq;
     t.publish(self, now());

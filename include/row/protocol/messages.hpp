@@ -42,6 +42,7 @@ struct MergeIntent {
   LaneIndex to_lane = 0;
   Time since{};        ///< When the vehicle first showed this intent; unchanged while it stays on.
   bool active = true;  ///< false: the signal is off (merge completed or given up).
+  Time stamp{};        ///< When this sample was written.
 };
 
 /// Topic "row_merge_request": V_ego asks V_f2 for its negotiable area.

@@ -23,7 +23,8 @@ struct TrafficSpec {
 
 /// @brief Places vehicles from `to_m` backwards to `from_m`, front bumpers one headway h * speed apart, h drawn from
 /// the log-normal of Eq 8 with mu from Eq 9. The first vehicle stands a uniform share of a headway behind `to_m`.
-/// A headway shorter than one vehicle length plus 1 m at this speed is lengthened to it (vehicles cannot overlap).
+/// A headway that would put a vehicle inside the forbidden area of the one ahead (Eq 1-1 with rho, at the lane
+/// speed) is lengthened to its boundary.
 /// @return the setups, front to back, ids prefix0, prefix1, ...
 std::vector<VehicleSetup> generate_traffic(const TrafficSpec& spec, const Params& p, Rng& rng);
 

@@ -8,20 +8,13 @@
 #include <memory>
 #include <vector>
 
+#include "row/core/referee.hpp"
 #include "row/core/vehicle.hpp"
 
 namespace row::sim {
 
-/// Two vehicles whose occupied areas overlap: same lane (A4 counts both lanes of a lateral move) and less than one
-/// vehicle length apart.
-struct Collision {
-  VehicleId rear;
-  VehicleId front;
-  Time at{};
-};
-
-/// @return every overlapping pair among `states` (ordered by id, each pair once).
-std::vector<Collision> find_collisions(const std::vector<VehicleState>& states, Time now, const Params& p);
+using row::Collision;
+using row::find_collisions;
 
 class World {
  public:

@@ -44,6 +44,7 @@ row_wire_MergeIntent to_wire(const MergeIntent& v) noexcept {
   w.from_lane = v.from_lane;
   w.to_lane = v.to_lane;
   w.since_ns = to_ns(v.since);
+  w.stamp_ns = to_ns(v.stamp);
   w.active = v.active;
   return w;
 }
@@ -119,6 +120,7 @@ MergeIntent from_wire(const row_wire_MergeIntent& w) {
   v.from_lane = w.from_lane;
   v.to_lane = w.to_lane;
   v.since = from_ns(w.since_ns);
+  v.stamp = from_ns(w.stamp_ns);
   v.active = w.active;
   return v;
 }

@@ -16,9 +16,10 @@ namespace row::transport::fastdds {
 /// The participant takes the profile "row_participant" of the shipped loopback-only configuration
 /// (config/fastdds-loopback.xml, compiled in), or of `config.vendor_config_file` when that is not empty.
 /// Received samples are converted, not validated, and pushed as Message; the vehicle_state reader also pushes
-/// PeerEvent{id, true} before a peer's first state and PeerEvent{id, false} when its writer is lost (liveliness
-/// lease `config.liveliness_lease` expired, or the writer left). Samples written by this backend itself are not
-/// delivered to it. Several backends of one process on one domain hear each other.
+/// PeerEvent{id, true} before a peer's first state and PeerEvent{id, false} when the writer of that state is gone:
+/// its backend closed, or its participant lease (the peer's liveliness_lease) expired because its process died or
+/// froze. Samples written by this backend itself are not delivered to it. Several backends of one process on one
+/// domain hear each other.
 ///
 /// @code
 ///   auto queue = std::make_shared<row::transport::IncomingQueue>();

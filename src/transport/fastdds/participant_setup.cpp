@@ -1,7 +1,11 @@
 #include "participant_setup.hpp"
 
+#include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastrtps/utils/IPLocator.h>
+#include <optional>
 #include <string>
 
 #include "duration.hpp"
@@ -17,37 +21,62 @@ bool find_profile(dds::DomainParticipantFactory& factory, dds::DomainParticipant
   return factory.get_participant_qos_from_profile(participant_profile_name, qos) == ReturnCode::RETCODE_OK;
 }
 
-}  // namespace
-
-std::variant<dds::DomainParticipantQos, Error> participant_qos(const BackendConfig& config) {
+/// @return the profile "row_participant" from the compiled-in text or the user's file, or why it is missing.
+std::variant<dds::DomainParticipantQos, Error> load_profile(const BackendConfig& config) {
   dds::DomainParticipantFactory* factory = dds::DomainParticipantFactory::get_instance();
   dds::DomainParticipantQos qos;
   if (config.vendor_config_file.empty()) {
-    if (!find_profile(*factory, qos)) {
-      // Loading twice would add the profile twice (an error logged by Fast DDS): load only when it is missing.
-      // A concurrent backend may win the race; then the second look-up below still finds the profile.
-      (void)factory->load_XML_profiles_string(default_profile_xml, std::strlen(default_profile_xml));
-      if (!find_profile(*factory, qos)) {
-        return Error{Status::vendor_error,
-                     "fastdds: the compiled-in profile 'row_participant' (config/fastdds-loopback.xml) did not load"};
-      }
-    }
-  } else {
-    if (factory->load_XML_profiles_file(config.vendor_config_file) != ReturnCode::RETCODE_OK) {
-      return Error{Status::invalid_argument,
-                   "fastdds: vendor_config_file '" + config.vendor_config_file + "' could not be loaded"};
-    }
-    if (!find_profile(*factory, qos)) {
-      return Error{Status::invalid_argument, "fastdds: vendor_config_file '" + config.vendor_config_file +
-                                                 "' defines no participant profile 'row_participant'"};
-    }
+    if (find_profile(*factory, qos)) return qos;
+    // Loading twice would add the profile twice (an error logged by Fast DDS): load only when it is missing.
+    // A concurrent backend may win the race; then the second look-up below still finds the profile.
+    (void)factory->load_XML_profiles_string(default_profile_xml, std::strlen(default_profile_xml));
+    if (find_profile(*factory, qos)) return qos;
+    return Error{Status::vendor_error,
+                 "fastdds: the compiled-in profile 'row_participant' (config/fastdds-loopback.xml) did not load"};
   }
+  if (factory->load_XML_profiles_file(config.vendor_config_file) != ReturnCode::RETCODE_OK) {
+    return Error{Status::invalid_argument,
+                 "fastdds: vendor_config_file '" + config.vendor_config_file + "' could not be loaded"};
+  }
+  if (find_profile(*factory, qos)) return qos;
+  return Error{Status::invalid_argument, "fastdds: vendor_config_file '" + config.vendor_config_file +
+                                             "' defines no participant profile 'row_participant'"};
+}
+
+/// @return the domain's SPDP multicast port, or nothing when the ports of this domain (multicast, and unicast of
+///         the first participant) pass 65535: Fast DDS would then end the process with exit().
+std::optional<std::uint32_t> multicast_port(const eprosima::fastrtps::rtps::PortParameters& p, int domain_id) {
+  const std::uint64_t domain_base =
+      std::uint64_t{p.portBase} + std::uint64_t{p.domainIDGain} * static_cast<std::uint64_t>(domain_id);
+  const std::uint64_t highest = domain_base + std::max({p.offsetd0, p.offsetd1, p.offsetd2, p.offsetd3});
+  if (highest > 65535) return std::nullopt;
+  return static_cast<std::uint32_t>(domain_base + p.offsetd0);
+}
+
+}  // namespace
+
+std::variant<dds::DomainParticipantQos, Error> participant_qos(const BackendConfig& config) {
+  auto loaded = load_profile(config);
+  if (std::holds_alternative<Error>(loaded)) return loaded;
+  auto& qos = std::get<dds::DomainParticipantQos>(loaded);
   qos.name(config.participant_name.empty() ? std::string{"row"} : config.participant_name);
+
+  auto& wire = qos.wire_protocol();
+  const auto port = multicast_port(wire.port, config.domain_id);
+  if (!port) {
+    return Error{Status::invalid_argument,
+                 "fastdds: the RTPS ports of domain " + std::to_string(config.domain_id) + " pass 65535"};
+  }
+  // Fast DDS 2.9.1 gives an initial peer without a port the unicast ports of participants 0..maxInitialPeersRange,
+  // a multicast one included, so an SPDP multicast peer would go to ports nobody listens on: give it its port.
+  for (auto& peer : wire.builtin.initialPeersList) {
+    if (peer.port == 0 && eprosima::fastrtps::rtps::IPLocator::isMulticast(peer)) peer.port = *port;
+  }
   // Peer loss rests on the participant lease (see the header): it follows liveliness_lease, whatever the XML says.
-  auto& discovery = qos.wire_protocol().builtin.discovery_config;
+  auto& discovery = wire.builtin.discovery_config;
   discovery.leaseDuration = to_duration(config.liveliness_lease);
   discovery.leaseDuration_announcementperiod = to_duration(config.liveliness_lease / announcements_per_lease);
-  return qos;
+  return loaded;
 }
 
 }  // namespace row::transport::fastdds

@@ -25,10 +25,12 @@ class ReaderListener final : public eprosima::fastdds::dds::DataReaderListener {
 
   /// Takes every available sample (valid ones are pushed; on vehicle_state, dispose/unregister become losses).
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override;
-  /// vehicle_state: a writer that lost its liveliness loses every vehicle it alone wrote.
+  /// vehicle_state: a writer that lost its liveliness loses every vehicle it alone wrote. (The backend's readers
+  /// request no lease, so Fast DDS 2.9.1 reports no such loss to them; kept for profiles that do.)
   void on_liveliness_changed(eprosima::fastdds::dds::DataReader* reader,
                              const eprosima::fastdds::dds::LivelinessChangedStatus& status) override;
-  /// vehicle_state: a writer that left (deleted, or its participant's lease expired) counts as lost too.
+  /// vehicle_state: a writer that left (deleted, or its participant's lease expired) loses its vehicles: this is
+  /// how the backend detects a killed peer.
   void on_subscription_matched(eprosima::fastdds::dds::DataReader* reader,
                                const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) override;
 

@@ -30,10 +30,6 @@ void apply_common(Qos& qos, Topic topic, const BackendConfig& config) {
   qos.resource_limits().allocated_samples = depth;
   qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
   qos.data_sharing().off();
-  if (topic == Topic::vehicle_state) {
-    qos.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
-    qos.liveliness().lease_duration = to_duration(config.liveliness_lease);
-  }
 }
 
 }  // namespace
@@ -45,7 +41,10 @@ dds::DataWriterQos writer_qos(Topic topic, const BackendConfig& config) {
   qos.reliable_writer_qos().times.heartbeatPeriod = to_duration(std::chrono::milliseconds{heartbeat_period_ms});
   qos.reliable_writer_qos().times.nackResponseDelay = to_duration(std::chrono::milliseconds{1});
   if (topic == Topic::vehicle_state) {
-    // Fast DDS requires announcement_period < lease_duration; four assertions per lease survive a lost one.
+    // What peers of other vendors (Cyclone DDS) track. Fast DDS requires announcement_period < lease_duration;
+    // four assertions per lease survive a lost one.
+    qos.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
+    qos.liveliness().lease_duration = to_duration(config.liveliness_lease);
     qos.liveliness().announcement_period = to_duration(config.liveliness_lease / 4);
   }
   return qos;
@@ -56,6 +55,8 @@ dds::DataReaderQos reader_qos(Topic topic, const BackendConfig& config) {
   apply_common(qos, topic, config);
   use_xcdr1(qos.type_consistency().representation);
   qos.reliable_reader_qos().times.heartbeatResponseDelay = to_duration(std::chrono::milliseconds{1});
+  // The reader keeps Fast DDS's default liveliness: AUTOMATIC with an infinite lease. It matches a writer of any
+  // lease, and Fast DDS then does not track writer liveliness on this reader at all (see topic_qos.hpp).
   return qos;
 }
 

@@ -6,8 +6,14 @@
 /// default caps a keyed topic at 10 instances), a 20 ms reliable heartbeat (the default 3 s would stall repairs
 /// past the protocol's 3 s feedback window), data sharing off (no /dev/shm segments), history memory that may grow
 /// (strings are unbounded in the IDL), XCDR1 representation (the types are @final; Cyclone DDS expects XCDR1), and
-/// AUTOMATIC liveliness with lease config.liveliness_lease on vehicle_state, on both sides (Fast DDS tracks a
-/// writer's liveliness with the reader's lease, and only when that lease is finite).
+/// on the vehicle_state writer AUTOMATIC liveliness with lease config.liveliness_lease (what Cyclone DDS readers
+/// watch).
+///
+/// The readers request no liveliness lease (infinite, which matches a writer of any lease). Fast DDS 2.9.1 tracks
+/// writer liveliness with the reader's lease, but asserts every tracked AUTOMATIC writer whenever any one is heard
+/// from (fixed upstream in 2.14.1, eProsima/Fast-DDS pull request 4501): it never reports a killed peer while another writer,
+/// the backend's own included, publishes. Tracking it would only cost timers. The backend detects lost peers with
+/// the participant lease instead (participant_setup.hpp).
 
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>

@@ -58,6 +58,7 @@ wire::MergeIntent to_wire(const MergeIntent& m) {
   w.from_lane(m.from_lane);
   w.to_lane(m.to_lane);
   w.since_ns(m.since.count());
+  w.stamp_ns(m.stamp.count());
   w.active(m.active);
   return w;
 }
@@ -133,6 +134,7 @@ MergeIntent from_wire(const wire::MergeIntent& w) {
   m.from_lane = w.from_lane();
   m.to_lane = w.to_lane();
   m.since = Time{w.since_ns()};
+  m.stamp = Time{w.stamp_ns()};
   m.active = w.active();
   return m;
 }

@@ -1,0 +1,47 @@
+#pragma once
+// The processes `row fleet` starts: spawned by posix_spawn, tracked by pid, ended by pid and always reaped.
+#include <sys/types.h>
+
+#include <chrono>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace row::cli {
+
+struct ChildExit {
+  std::string name;
+  pid_t pid = 0;
+  int code = -1;    ///< exit code, or -1 when killed by a signal
+  int signal = 0;   ///< the signal that ended it, or 0
+  std::string describe() const;
+};
+
+class Children {
+ public:
+  Children() = default;
+  Children(const Children&) = delete;
+  Children& operator=(const Children&) = delete;
+  /// Ends (SIGTERM, then SIGKILL after a bound) and reaps every child still running.
+  ~Children();
+
+  /// @return the pid, or an error message.
+  std::optional<std::string> spawn(const std::string& name, const std::vector<std::string>& argv);
+  /// Reaps children that have exited, without blocking. @return their exits.
+  std::vector<ChildExit> poll();
+  /// Sends SIGTERM to every running child, waits up to `grace`, then SIGKILLs and reaps the rest.
+  std::vector<ChildExit> end_all(std::chrono::milliseconds grace);
+  /// Waits up to `limit` for every child to exit by itself; @return the exits seen.
+  std::vector<ChildExit> wait_all(std::chrono::milliseconds limit);
+  std::size_t running() const noexcept { return running_.size(); }
+  std::vector<pid_t> pids() const;
+
+ private:
+  struct Running {
+    std::string name;
+    pid_t pid;
+  };
+  std::vector<Running> running_;
+};
+
+}  // namespace row::cli

@@ -1,0 +1,143 @@
+// row fleet: run a scenario as one process per vehicle over DDS, supervise it, print a summary.
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+
+#include "commands.hpp"
+#include "fleet_run.hpp"
+#include "plan_options.hpp"
+#include "row/core/strategy.hpp"
+#include "signals.hpp"
+
+namespace row::cli {
+namespace {
+
+std::string self_exe() {
+  char buf[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
+  return n > 0 ? std::string(buf, static_cast<std::size_t>(n)) : "row";
+}
+
+const char* outcome_of(const fleet::MergeTally& t) {
+  if (!t.last_status) return "no move";
+  return to_string(t.last_status->phase);
+}
+
+void print_summary(const scenario::Plan& plan, const FleetResult& r, const fleet::RunTally& tally,
+                   const Referee& referee) {
+  const double simulated = to_seconds(plan.step * r.steps);
+  std::printf("Run: %s after %lld steps (%.1f s simulated) in %.2f s wall", 
+              r.end == FleetResult::End::completed ? "completed" : "ENDED EARLY", static_cast<long long>(r.steps),
+              simulated, r.wall_s);
+  if (r.wall_s > 0.0) std::printf(" (%.0fx real time)", simulated / r.wall_s);
+  std::printf("\n");
+  if (!r.why.empty()) std::printf("  reason: %s\n", r.why.c_str());
+  for (const auto& line : r.vehicle_exits) std::printf("  %s\n", line.c_str());
+
+  std::printf("\nMerging vehicles:\n  %-10s %-8s %-10s %8s %9s %10s %9s %10s %8s\n", "vehicle", "strategy", "outcome",
+              "time_s", "requests", "consented", "rejected", "timed_out", "returns");
+  for (const auto& v : plan.vehicles) {
+    if (v.setup.role != Role::merging) continue;
+    const auto it = tally.tallies().find(v.setup.id);
+    const fleet::MergeTally t = it == tally.tallies().end() ? fleet::MergeTally{} : it->second;
+    char time[16] = "-";
+    if (t.completed_at) std::snprintf(time, sizeof time, "%.1f", to_seconds(*t.completed_at));
+    std::printf("  %-10s %-8s %-10s %8s %9u %10u %9u %10u %8u\n", v.setup.id.c_str(), to_string(v.setup.strategy),
+                outcome_of(t), time, t.requests, t.consents, t.rejects, t.unanswered, t.returns);
+  }
+  std::printf("\nCollisions: %s\n", referee.collisions().empty() ? "none" : "");
+  for (const auto& c : referee.collisions()) {
+    std::printf("  at %.1f s: %s ran into %s; ", to_seconds(c.collision.at), c.collision.rear.c_str(),
+                c.collision.front.c_str());
+    if (c.first_violation) {
+      std::printf("first to break the right-of-way: %s (%s against %s at %.1f s: %s)\n",
+                  c.first_violation->vehicle.c_str(), to_string(c.first_violation->kind),
+                  c.first_violation->against.c_str(), to_seconds(c.first_violation->at),
+                  c.first_violation->detail.c_str());
+    } else {
+      std::printf("no right-of-way violation preceded it\n");
+    }
+  }
+  std::printf("Right-of-way violations: %zu\n", referee.violations().size());
+  for (const auto& v : referee.violations()) {
+    std::printf("  at %.1f s: %s %s of %s (%s)\n", to_seconds(v.at), v.vehicle.c_str(), to_string(v.kind),
+                v.against.c_str(), v.detail.c_str());
+  }
+}
+
+}  // namespace
+
+void add_fleet(CLI::App& app, Context& context) {
+  struct Options {
+    PlanOptions plan;
+    bool quiet = false;
+    double startup_s = 20.0;
+    double step_s = 10.0;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("fleet", "Run a scenario as a fleet of vehicle processes over DDS");
+  o->plan.add_to(*cmd, true);
+  cmd->add_flag("--quiet", o->quiet, "no progress line");
+  cmd->add_option("--startup-bound", o->startup_s, "every vehicle must join within this, wall s")->capture_default_str();
+  cmd->add_option("--step-bound", o->step_s, "every vehicle must report a step within this, wall s")
+      ->capture_default_str();
+  cmd->footer("Exit codes: 0 the run completed without collision, 1 a collision happened, 3 a vehicle failed or "
+              "the fleet stalled, 4 interrupted, 2 bad scenario or set-up.");
+  cmd->callback([o, &context] {
+    const auto& stop = install_stop_handlers();
+    context.exit_code = 2;
+    auto plan = o->plan.load("row fleet");
+    if (!plan) return;
+    // Vehicles read the same scenario file: the built-in one is written out for them.
+    PlanOptions child = o->plan;
+    std::filesystem::path scratch;
+    if (child.scenario.empty() && plan->vendor != "inproc") {
+      scratch = std::filesystem::temp_directory_path() / ("row-fleet-" + std::to_string(::getpid()));
+      std::filesystem::create_directories(scratch);
+      child.scenario = (scratch / "default.textproto").string();
+      std::ofstream(child.scenario) << scenario::default_scenario_text();
+    }
+    if (!child.domain) child.domain = plan->domain_id;
+
+    std::printf("row fleet: scenario %s, %zu vehicles, vendor %s, lockstep %.3f s for %.1f s, seed %llu, domain %d\n",
+                plan->name.c_str(), plan->vehicles.size(), plan->vendor.c_str(), to_seconds(plan->step),
+                to_seconds(plan->until), static_cast<unsigned long long>(plan->seed), plan->domain_id);
+    std::fflush(stdout);
+    FleetSettings settings;
+    settings.vehicle_args = child.as_args();
+    settings.self_exe = self_exe();
+    settings.startup_bound = std::chrono::milliseconds{static_cast<long long>(o->startup_s * 1000)};
+    settings.step_bound = std::chrono::milliseconds{static_cast<long long>(o->step_s * 1000)};
+    settings.progress = !o->quiet;
+
+    Referee referee(plan->params);
+    fleet::RunTally tally;
+    const FleetResult r = run_fleet(*plan, settings, stop, [&](fleet::Step k, const std::vector<Message>& messages) {
+      std::vector<VehicleState> states;
+      for (const auto& m : messages) {
+        if (const auto* s = std::get_if<VehicleState>(&m)) {
+          states.push_back(*s);
+        } else {
+          referee.observe(m);
+        }
+      }
+      referee.judge(fleet::step_time(k + 1, plan->step), states);
+      tally.add_step(messages);
+    });
+    if (!scratch.empty()) std::filesystem::remove_all(scratch);
+    print_summary(*plan, r, tally, referee);
+    switch (r.end) {
+      case FleetResult::End::completed: context.exit_code = referee.collisions().empty() ? 0 : 1; break;
+      case FleetResult::End::interrupted: context.exit_code = 4; break;
+      case FleetResult::End::setup_error: context.exit_code = 2; break;
+      default: context.exit_code = 3; break;
+    }
+    if (r.end == FleetResult::End::completed && !r.vehicle_exits.empty()) context.exit_code = 3;
+  });
+}
+
+}  // namespace row::cli

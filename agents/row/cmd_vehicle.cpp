@@ -1,0 +1,66 @@
+// row vehicle: one process is one vehicle of a scenario, stepped by the lockstep clock over DDS.
+#include <iostream>
+
+#include "commands.hpp"
+#include "plan_options.hpp"
+#include "row/fleet/vehicle_runner.hpp"
+#include "signals.hpp"
+
+namespace row::cli {
+
+void add_vehicle(CLI::App& app, Context& context) {
+  struct Options {
+    PlanOptions plan;
+    std::string id;
+    std::optional<std::size_t> index;
+    std::string vendor_config;
+    int wait_bound_ms = 10000;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("vehicle", "Run one vehicle of a scenario as this process (row fleet starts these)");
+  o->plan.add_to(*cmd, false);
+  cmd->add_option("--id", o->id, "the vehicle's id in the scenario");
+  cmd->add_option("--index", o->index, "the vehicle's position in the scenario's vehicle list (instead of --id)");
+  cmd->add_option("--vendor-config", o->vendor_config, "a vendor XML file of your own (default: loopback only)");
+  cmd->add_option("--wait-bound", o->wait_bound_ms, "longest wait for the clock, ms")->capture_default_str();
+  cmd->footer("Exit codes: 0 ok (a merging vehicle reached its target lane), 2 setup error, 3 clock lost, "
+              "4 interrupted, 10 merge not completed, 11 merge aborted.");
+  cmd->callback([o, &context] {
+    const auto& stop = install_stop_handlers();
+    context.exit_code = static_cast<int>(fleet::VehicleExit::setup_error);
+    const auto plan = o->plan.load("row vehicle");
+    if (!plan) return;
+    std::size_t index = plan->vehicles.size();
+    if (o->index) {
+      index = *o->index;
+    } else {
+      for (std::size_t i = 0; i < plan->vehicles.size(); ++i) {
+        if (plan->vehicles[i].setup.id == o->id) index = i;
+      }
+    }
+    if (index >= plan->vehicles.size()) {
+      std::cerr << "row vehicle: no vehicle '" << o->id << "' (or index) in the scenario\n";
+      return;
+    }
+    const auto& me = plan->vehicles[index];
+    transport::BackendConfig config;
+    config.domain_id = plan->domain_id;
+    config.participant_name = me.setup.id;
+    config.vendor_config_file = o->vendor_config;
+    auto opened = transport::Transport::open(me.vendor, config);
+    if (auto* e = std::get_if<transport::Error>(&opened)) {
+      std::cerr << "row vehicle " << me.setup.id << ": " << e->message << '\n';
+      return;
+    }
+    auto& t = *std::get<std::unique_ptr<transport::Transport>>(opened);
+    fleet::RunnerOptions options;
+    options.wait_bound = std::chrono::milliseconds{o->wait_bound_ms};
+    fleet::LockstepVehicle runner(*plan, index, t, options);
+    std::string why;
+    const auto result = runner.run(stop, why);
+    if (!why.empty()) std::cerr << "row vehicle " << me.setup.id << ": " << to_string(result) << ": " << why << '\n';
+    context.exit_code = static_cast<int>(result);
+  });
+}
+
+}  // namespace row::cli

@@ -1,0 +1,151 @@
+#include "fleet_run.hpp"
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+
+#include "children.hpp"
+#include "row/transport/transport.hpp"
+
+namespace row::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string join(const std::vector<VehicleId>& ids, std::size_t most = 8) {
+  std::string out;
+  for (std::size_t i = 0; i < ids.size() && i < most; ++i) out += (i ? ", " : "") + ids[i];
+  if (ids.size() > most) out += ", ... (" + std::to_string(ids.size()) + " in all)";
+  return out;
+}
+
+void show_progress(fleet::Step done, fleet::Step last, const scenario::Plan& plan) {
+  std::fprintf(stderr, "\r  step %lld/%lld  t = %6.1f s", static_cast<long long>(done + 1),
+               static_cast<long long>(last), to_seconds(plan.step * (done + 1)));
+  std::fflush(stderr);
+}
+
+}  // namespace
+
+FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings, const std::atomic<bool>& stop,
+                      const fleet::StepSink& on_step, const std::function<const fleet::StepObserver*()>&) {
+  FleetResult result;
+  const auto started = Clock::now();
+  const fleet::Step last = plan.until / plan.step;
+  auto finish = [&](FleetResult r) {
+    r.wall_s = std::chrono::duration<double>(Clock::now() - started).count();
+    if (settings.progress) std::fprintf(stderr, "\n");
+    return r;
+  };
+
+  if (plan.vendor == "inproc") {
+    fleet::run_inproc(plan, [&](fleet::Step k, const std::vector<Message>& m) {
+      on_step(k, m);
+      result.steps = k + 1;
+    });
+    return finish(result);
+  }
+
+  transport::BackendConfig config;
+  config.domain_id = plan.domain_id;
+  config.participant_name = "fleet";
+  auto opened = transport::Transport::open(plan.vendor == "mixed" ? "cyclonedds" : plan.vendor, config);
+  if (auto* e = std::get_if<transport::Error>(&opened)) {
+    result.end = FleetResult::End::setup_error;
+    result.why = e->message;
+    return finish(result);
+  }
+  auto& t = *std::get<std::unique_ptr<transport::Transport>>(opened);
+
+  std::vector<VehicleId> ids;
+  for (const auto& v : plan.vehicles) ids.push_back(v.setup.id);
+  fleet::ClockMaster master(ids, plan.step, last);
+  fleet::StepObserver observer(plan.step);
+
+  Children children;
+  for (std::size_t i = 0; i < plan.vehicles.size(); ++i) {
+    std::vector<std::string> argv{settings.self_exe, "vehicle", "--index=" + std::to_string(i),
+                                  "--wait-bound=" + std::to_string(settings.step_bound.count())};
+    argv.insert(argv.end(), settings.vehicle_args.begin(), settings.vehicle_args.end());
+    if (auto error = children.spawn(plan.vehicles[i].setup.id, argv)) {
+      result.end = FleetResult::End::setup_error;
+      result.why = *error;
+      children.end_all(std::chrono::milliseconds{2000});
+      return finish(result);
+    }
+  }
+
+  std::vector<transport::Incoming> in;
+  auto last_progress = Clock::now();
+  auto awaited_since = Clock::now();
+  fleet::Step awaited = master.awaited();
+  Time now{0};
+  while (!(master.finished() && observer.released_through() >= last - 1)) {
+    if (stop.load()) {
+      result.end = FleetResult::End::interrupted;
+      result.why = "interrupted";
+      break;
+    }
+    t.wait_for(std::chrono::milliseconds{20});
+    in.clear();
+    t.drain(now, in);
+    for (const auto& item : in) {
+      const auto* m = std::get_if<Message>(&item);
+      if (!m) continue;
+      if (const auto* r = std::get_if<StepReport>(m)) {
+        master.on_report(*r);
+      } else if (!std::holds_alternative<ClockTick>(*m)) {
+        observer.add(*m);
+      }
+    }
+    while (auto tick = master.due()) {
+      now = tick->time;
+      t.publish(*tick, now);
+    }
+    observer.release(master, [&](fleet::Step k, const std::vector<Message>& messages) {
+      on_step(k, messages);
+      result.steps = k + 1;
+    });
+    if (master.awaited() != awaited) {
+      awaited = master.awaited();
+      awaited_since = Clock::now();
+    }
+    const auto bound = awaited < 0 ? settings.startup_bound : settings.step_bound;
+    if (Clock::now() - awaited_since > bound) {
+      result.end = FleetResult::End::stalled;
+      result.why = (awaited < 0 ? std::string("start-up: not ready within ") : "step " + std::to_string(awaited) +
+                                                                                   ": no report within ") +
+                   std::to_string(bound.count()) + " ms from " + join(master.missing());
+      break;
+    }
+    for (const auto& e : children.poll()) {
+      if (e.code == 0 && master.finished()) continue;
+      if (!master.finished() || e.code != 0) {
+        result.end = FleetResult::End::vehicle_failed;
+        result.why = "vehicle " + e.describe() + " before the end of the run";
+        result.vehicle_exits.push_back(e.describe());
+      }
+    }
+    if (result.end != FleetResult::End::completed) break;
+    if (settings.progress && Clock::now() - last_progress > std::chrono::milliseconds{250}) {
+      show_progress(observer.released_through(), last, plan);
+      last_progress = Clock::now();
+    }
+  }
+  if (settings.progress) show_progress(observer.released_through(), last, plan);
+
+  // Let the vehicles finish by themselves after a complete run; end them otherwise. Every child is reaped.
+  auto exits = result.end == FleetResult::End::completed ? children.wait_all(std::chrono::milliseconds{10000})
+                                                         : std::vector<ChildExit>{};
+  for (auto& e : children.end_all(std::chrono::milliseconds{2000})) exits.push_back(e);
+  for (const auto& e : exits) {
+    // Exit codes 10/11 say how a merging vehicle's lane change ended: the summary reports that, not a failure.
+    if (e.code == 0 || e.code == 10 || e.code == 11) continue;
+    if (result.end != FleetResult::End::completed && e.signal == SIGKILL) continue;  // we ended it
+    result.vehicle_exits.push_back(e.describe());
+  }
+  return finish(result);
+}
+
+}  // namespace row::cli

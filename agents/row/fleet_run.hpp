@@ -1,0 +1,37 @@
+#pragma once
+// row fleet's run: start the vehicle processes, drive the lockstep clock, observe, supervise, end everything.
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "row/core/referee.hpp"
+#include "row/fleet/clock_master.hpp"
+#include "row/fleet/inproc_run.hpp"
+#include "row/fleet/step_observer.hpp"
+#include "row/scenario/scenario.hpp"
+
+namespace row::cli {
+
+struct FleetSettings {
+  std::vector<std::string> vehicle_args;       ///< scenario flags handed to every `row vehicle`
+  std::string self_exe;                        ///< path of the row binary
+  std::chrono::milliseconds startup_bound{15000};  ///< every vehicle ready within this
+  std::chrono::milliseconds step_bound{10000};     ///< every report of a step within this
+  bool progress = true;
+};
+
+struct FleetResult {
+  enum class End { completed, vehicle_failed, stalled, interrupted, setup_error } end = End::completed;
+  std::string why;                         ///< for every end but completed
+  std::vector<std::string> vehicle_exits;  ///< one line per vehicle process that did not exit 0
+  fleet::Step steps = 0;                   ///< steps completed
+  double wall_s = 0.0;
+};
+
+/// @brief Runs `plan` as a fleet of processes (or in-process for vendor "inproc"), calling `on_step` for each
+/// completed step. Every child is ended and reaped before this returns, on every path.
+FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings, const std::atomic<bool>& stop,
+                      const fleet::StepSink& on_step, const std::function<const fleet::StepObserver*()>& = {});
+
+}  // namespace row::cli

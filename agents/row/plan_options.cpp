@@ -1,0 +1,56 @@
+#include "plan_options.hpp"
+
+#include <iostream>
+
+namespace row::cli {
+
+void PlanOptions::add_to(CLI::App& cmd, bool scenario_positional) {
+  if (scenario_positional) {
+    cmd.add_option("scenario", scenario, "scenario file (Protobuf text format); default: the built-in Fig 2 scene");
+  } else {
+    cmd.add_option("--scenario", scenario, "scenario file; default: the built-in Fig 2 scene");
+  }
+  cmd.add_option("--vendor", vendor, "cyclonedds, fastdds, inproc or mixed (overrides the scenario)")
+      ->check(CLI::IsMember({"cyclonedds", "fastdds", "inproc", "mixed"}));
+  cmd.add_option("--seed", seed, "seed (overrides the scenario)");
+  cmd.add_option("--vehicles", vehicles, "at most this many vehicles")->check(CLI::Range(1, 1000));
+  cmd.add_option("--flow", flow, "traffic flow, veh/h, of every traffic block")->check(CLI::Range(10.0, 5000.0));
+  cmd.add_option("--until", until, "run length, simulated s")->check(CLI::Range(0.1, 86400.0));
+  cmd.add_option("--domain", domain, "DDS domain id (overrides the scenario)")->check(CLI::Range(0, 232));
+}
+
+scenario::Overrides PlanOptions::overrides() const {
+  scenario::Overrides o;
+  o.vendor = vendor;
+  o.seed = seed;
+  o.vehicles = vehicles;
+  o.flow_veh_h = flow;
+  o.until_s = until;
+  return o;
+}
+
+std::vector<std::string> PlanOptions::as_args() const {
+  std::vector<std::string> a;
+  if (!scenario.empty()) a.push_back("--scenario=" + scenario);
+  if (vendor) a.push_back("--vendor=" + *vendor);
+  if (seed) a.push_back("--seed=" + std::to_string(*seed));
+  if (vehicles) a.push_back("--vehicles=" + std::to_string(*vehicles));
+  if (flow) a.push_back("--flow=" + std::to_string(*flow));
+  if (until) a.push_back("--until=" + std::to_string(*until));
+  if (domain) a.push_back("--domain=" + std::to_string(*domain));
+  return a;
+}
+
+std::optional<scenario::Plan> PlanOptions::load(const char* command) const {
+  auto loaded = scenario.empty() ? scenario::parse(scenario::default_scenario_text(), "<built-in>", overrides())
+                                 : scenario::load(scenario, overrides());
+  if (auto* problems = std::get_if<std::vector<scenario::Problem>>(&loaded)) {
+    for (const auto& p : *problems) std::cerr << command << ": " << to_string(p) << '\n';
+    return std::nullopt;
+  }
+  auto plan = std::get<scenario::Plan>(std::move(loaded));
+  if (domain) plan.domain_id = *domain;
+  return plan;
+}
+
+}  // namespace row::cli

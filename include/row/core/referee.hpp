@@ -1,0 +1,87 @@
+#pragma once
+/// @file
+/// @brief The referee: watches every state and negotiation message, detects collisions (A4 occupancy) and
+/// right-of-way violations, and names who broke the right-of-way first (principle 3: in a conflict the nonowner is
+/// responsible; of two violators, the first).
+///
+/// Violations it knows (docs/referee.md):
+/// - entered_forbidden_area: a lateral move started with d(ego, f2) < F(f2, ego) (Eq 6) or d(ego, l2) < F(l2, ego)
+///   (Eq 5) in the target lane;
+/// - entered_negotiable_area: a lateral move started with F(f2,ego) <= d(ego, f2) < F+N (Eq 7) without f2's consent
+///   or acquiescence (a started status naming a request to that f2);
+/// - entered_granted_area: a follower that granted its negotiable area accelerates while the grantee is within it
+///   (Section 6.2.1);
+/// - closed_into_forbidden_area: a follower accelerates while inside its leader's forbidden area (Eq 1-1).
+
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "row/core/params.hpp"
+#include "row/protocol/messages.hpp"
+
+namespace row {
+
+/// Two vehicles whose occupied areas overlap: sharing a lane (A4: both lanes during a lateral move) and less than
+/// one vehicle length apart.
+struct Collision {
+  VehicleId rear;
+  VehicleId front;
+  Time at{};
+};
+
+/// @return every overlapping pair among `states`, each once, rear first.
+std::vector<Collision> find_collisions(const std::vector<VehicleState>& states, Time now, const Params& p);
+
+enum class ViolationKind : std::uint8_t {
+  entered_forbidden_area = 0,
+  entered_negotiable_area,
+  entered_granted_area,
+  closed_into_forbidden_area,
+};
+const char* to_string(ViolationKind k) noexcept;
+
+struct Violation {
+  Time at{};
+  VehicleId vehicle;  ///< who broke the rule
+  VehicleId against;  ///< whose area it was
+  ViolationKind kind = ViolationKind::entered_forbidden_area;
+  std::string detail;
+};
+
+struct JudgedCollision {
+  Collision collision;
+  /// The vehicle that broke the right-of-way first, of the two (or against either), if any did.
+  std::optional<Violation> first_violation;
+};
+
+class Referee {
+ public:
+  explicit Referee(const Params& params) : params_(params) {}
+
+  /// Feeds a negotiation message (requests, responses, status); other messages are ignored.
+  void observe(const Message& m);
+  /// @brief Judges the states of all vehicles at `now` (after the messages of the step were observed).
+  void judge(Time now, const std::vector<VehicleState>& states);
+
+  const std::vector<Violation>& violations() const noexcept { return violations_; }
+  const std::vector<JudgedCollision>& collisions() const noexcept { return collisions_; }
+
+ private:
+  void judge_lane_change(Time now, const VehicleState& mover, const std::vector<VehicleState>& states);
+  void add(Violation v);
+
+  Params params_;
+  std::map<VehicleId, VehicleState> previous_;                // states at the previous judge()
+  std::map<std::pair<VehicleId, RequestId>, VehicleId> requests_;  // (requester, id) -> addressee
+  std::map<VehicleId, VehicleId> granted_;                     // responder -> grantee (explicit or silent)
+  std::map<VehicleId, MergeStatus> started_;                   // newest started status per vehicle
+  std::set<std::pair<VehicleId, VehicleId>> collided_;         // pairs already reported
+  std::set<std::tuple<VehicleId, VehicleId, ViolationKind>> reported_;
+  std::vector<Violation> violations_;
+  std::vector<JudgedCollision> collisions_;
+};
+
+}  // namespace row

@@ -1,0 +1,55 @@
+#pragma once
+/// @file
+/// @brief The fleet's observer of a lockstep run: gathers every sample and releases each step once all of it has
+/// arrived, in canonical order.
+
+#include <functional>
+#include <map>
+#include <vector>
+
+#include "row/fleet/clock_master.hpp"
+#include "row/fleet/lockstep.hpp"
+
+namespace row::fleet {
+
+class StepObserver {
+ public:
+  explicit StepObserver(Duration step) : inbox_(step) {}
+
+  void add(const Message& m) { inbox_.add(m); }
+
+  /// @brief Releases, in order, every step whose samples have all arrived (the master knows how many were written),
+  /// calling on_step(k, messages) for each. @return the number of steps released by this call.
+  std::size_t release(const ClockMaster& master, const std::function<void(Step, const std::vector<Message>&)>& on_step);
+
+  /// The newest step released (-2 before any).
+  Step released_through() const noexcept { return next_ - 1; }
+
+ private:
+  StepInbox inbox_;
+  Step next_ = -1;
+};
+
+/// What one merging vehicle did, from the messages on the wire.
+struct MergeTally {
+  std::uint32_t requests = 0;
+  std::uint32_t consents = 0;
+  std::uint32_t rejects = 0;
+  std::uint32_t unanswered = 0;  ///< requests that got no explicit answer (acquiesced or timed out unsafe)
+  std::uint32_t returns = 0;
+  std::optional<MergeStatus> last_status;
+  std::optional<Time> completed_at;
+};
+
+/// Tallies the negotiations and outcomes of every merging vehicle from the steps of a run.
+class RunTally {
+ public:
+  void add_step(const std::vector<Message>& messages);
+  const std::map<VehicleId, MergeTally>& tallies() const noexcept { return tallies_; }
+
+ private:
+  std::map<VehicleId, MergeTally> tallies_;
+  std::map<std::pair<VehicleId, RequestId>, bool> answered_;  // explicit answer seen
+};
+
+}  // namespace row::fleet

@@ -1,0 +1,64 @@
+#pragma once
+/// @file
+/// @brief What a `row vehicle` process runs: one Vehicle of a plan, stepped by the lockstep clock over a Transport.
+
+#include <atomic>
+#include <cstdint>
+#include <string>
+
+#include "row/core/vehicle.hpp"
+#include "row/fleet/lockstep.hpp"
+#include "row/scenario/scenario.hpp"
+#include "row/transport/transport.hpp"
+
+namespace row::fleet {
+
+/// How a vehicle process ended; its exit code.
+enum class VehicleExit : int {
+  ok = 0,                   ///< ran to the end (a merging vehicle: and reached its target lane)
+  setup_error = 2,          ///< bad arguments, scenario, or the transport could not be opened
+  clock_lost = 3,           ///< no tick, or not all of a step's samples, within the wait bound
+  interrupted = 4,          ///< SIGINT / SIGTERM
+  merge_not_completed = 10, ///< a merging vehicle that ran to the end without reaching its target lane
+  merge_aborted = 11,       ///< a merging vehicle that gave up
+};
+const char* to_string(VehicleExit e) noexcept;
+
+/// The report word of StepReport.step: 0 means "ready" (joined, heard every other vehicle's initial state); k+1
+/// means "finished step k".
+constexpr std::uint64_t ready_report = 0;
+
+struct RunnerOptions {
+  std::chrono::milliseconds wait_bound{10000};  ///< longest wait for a tick or for a step's samples (wall clock)
+};
+
+class LockstepVehicle {
+ public:
+  /// @param index this vehicle's position in plan.vehicles.
+  LockstepVehicle(const scenario::Plan& plan, std::size_t index, transport::Transport& transport,
+                  RunnerOptions options = {});
+
+  /// @brief Joins, then steps at every tick until the plan's last step or a failure.
+  /// @param stop set by a signal handler: the run ends with `interrupted` at the next wait.
+  /// @param why receives a one-line explanation when the result is not ok.
+  VehicleExit run(const std::atomic<bool>& stop, std::string& why);
+
+  const Vehicle& vehicle() const noexcept { return vehicle_; }
+
+ private:
+  bool pump(const std::atomic<bool>& stop);  // waits for and files incoming samples; false on stop
+  void publish(const Message& m, Time now);
+
+  const scenario::Plan& plan_;
+  std::size_t index_;
+  transport::Transport& transport_;
+  RunnerOptions options_;
+  Vehicle vehicle_;
+  StepInbox inbox_;
+  Perception perceived_;
+  std::optional<ClockTick> latest_tick_;
+  std::uint32_t written_ = 0;  // samples written in the current step
+  std::vector<transport::Incoming> scratch_;
+};
+
+}  // namespace row::fleet

@@ -1,0 +1,144 @@
+#include "row/core/referee.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "row/core/areas.hpp"
+#include "row/core/perception.hpp"
+
+namespace row {
+namespace {
+
+std::string metres(const char* what, double d, double limit) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%s: d = %.2f m < %.2f m", what, d, limit);
+  return buf;
+}
+
+}  // namespace
+
+std::vector<Collision> find_collisions(const std::vector<VehicleState>& states, Time now, const Params& p) {
+  std::vector<Collision> out;
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    for (std::size_t j = i + 1; j < states.size(); ++j) {
+      const VehicleState& a = states[i];
+      const VehicleState& b = states[j];
+      if (std::abs(a.position_m - b.position_m) >= p.vehicle_length_m) continue;
+      const bool share_lane = occupies_lane(a, b.lane) || occupies_lane(a, b.target_lane) || occupies_lane(b, a.lane);
+      if (!share_lane) continue;
+      const bool a_behind = a.position_m < b.position_m || (a.position_m == b.position_m && a.id < b.id);
+      out.push_back(a_behind ? Collision{a.id, b.id, now} : Collision{b.id, a.id, now});
+    }
+  }
+  return out;
+}
+
+const char* to_string(ViolationKind k) noexcept {
+  switch (k) {
+    case ViolationKind::entered_forbidden_area: return "entered_forbidden_area";
+    case ViolationKind::entered_negotiable_area: return "entered_negotiable_area";
+    case ViolationKind::entered_granted_area: return "entered_granted_area";
+    case ViolationKind::closed_into_forbidden_area: return "closed_into_forbidden_area";
+  }
+  return "unknown";
+}
+
+void Referee::observe(const Message& m) {
+  if (const auto* r = std::get_if<MergeRequest>(&m)) {
+    requests_[{r->from, r->request_id}] = r->to;
+  } else if (const auto* a = std::get_if<MergeResponse>(&m)) {
+    // Only an answer from the addressee counts.
+    const auto it = requests_.find({a->to, a->request_id});
+    if (it != requests_.end() && it->second == a->from && a->decision == Decision::consent) granted_[a->from] = a->to;
+  } else if (const auto* s = std::get_if<MergeStatus>(&m)) {
+    if (s->phase == MergePhase::started) {
+      started_[s->vehicle] = *s;
+      if (s->reason == StatusReason::acquiesced) {
+        const auto it = requests_.find({s->vehicle, s->request_id});
+        if (it != requests_.end()) granted_[it->second] = s->vehicle;
+      }
+    } else {
+      for (auto it = granted_.begin(); it != granted_.end();) {
+        it = it->second == s->vehicle ? granted_.erase(it) : std::next(it);
+      }
+    }
+  }
+}
+
+void Referee::add(Violation v) {
+  if (!reported_.insert({v.vehicle, v.against, v.kind}).second) return;
+  violations_.push_back(std::move(v));
+}
+
+void Referee::judge_lane_change(Time now, const VehicleState& mover, const std::vector<VehicleState>& states) {
+  const Params& p = params_;
+  const LaneIndex target = mover.target_lane;
+  const VehicleState* f2 = nullptr;
+  const VehicleState* l2 = nullptr;
+  for (const auto& o : states) {
+    if (o.id == mover.id || !occupies_lane(o, target)) continue;
+    if (o.position_m <= mover.position_m) {
+      if (!f2 || o.position_m > f2->position_m) f2 = &o;
+    } else if (!l2 || o.position_m < l2->position_m) {
+      l2 = &o;
+    }
+  }
+  if (l2) {
+    const double d = gap_ahead(mover, *l2, p);
+    const double f = forbidden_l2(mover.speed_mps, l2->speed_mps, p).value_or(0.0);
+    if (d < f) add({now, mover.id, l2->id, ViolationKind::entered_forbidden_area, metres("F(l2,ego), Eq 5", d, f)});
+  }
+  if (!f2) return;
+  const double d = gap_behind(mover, *f2, p);
+  const double f = forbidden_f2(mover.speed_mps, f2->speed_mps, p).value_or(0.0);
+  const double fn = negotiable_boundary_f2(mover.speed_mps, f2->speed_mps, p).value_or(0.0);
+  if (d < f) {
+    add({now, mover.id, f2->id, ViolationKind::entered_forbidden_area, metres("F(f2,ego), Eq 6", d, f)});
+  } else if (d < fn) {
+    const auto g = granted_.find(f2->id);
+    const bool granted = g != granted_.end() && g->second == mover.id;
+    if (!granted) {
+      add({now, mover.id, f2->id, ViolationKind::entered_negotiable_area, metres("F+N(f2,ego), Eq 7", d, fn)});
+    }
+  }
+}
+
+void Referee::judge(Time now, const std::vector<VehicleState>& states) {
+  const Params& p = params_;
+  for (const auto& v : states) {
+    const auto prev = previous_.find(v.id);
+    const bool move_started = v.target_lane != v.lane && (prev == previous_.end() || prev->second.target_lane == prev->second.lane);
+    if (move_started) judge_lane_change(now, v, states);
+  }
+  // Followers: closing into a leader's forbidden area while accelerating; accelerating into a granted area.
+  for (const auto& x : states) {
+    if (x.accel_mps2 <= p.accel_tolerance_mps2) continue;
+    for (const auto& y : states) {
+      if (y.id == x.id || y.position_m <= x.position_m || !(occupies_lane(y, x.lane))) continue;
+      const double d = gap_ahead(x, y, p);
+      if (d > p.search_horizon_m) continue;
+      const auto g = granted_.find(x.id);
+      if (g != granted_.end() && g->second == y.id) {
+        const double fn = negotiable_boundary_f2(y.speed_mps, x.speed_mps, p).value_or(0.0);
+        if (d < fn) add({now, x.id, y.id, ViolationKind::entered_granted_area, metres("granted F+N, Eq 7", d, fn)});
+      }
+      const double f = forbidden_area(y.speed_mps, x.speed_mps, p.rho_s, p).value_or(0.0);
+      if (d < f) add({now, x.id, y.id, ViolationKind::closed_into_forbidden_area, metres("F(leader,f), Eq 1-1", d, f)});
+    }
+  }
+  for (const auto& c : find_collisions(states, now, p)) {
+    if (!collided_.insert({c.rear, c.front}).second) continue;
+    JudgedCollision j{c, std::nullopt};
+    for (const auto& v : violations_) {  // in time order: the first violation by either party
+      if (v.vehicle == c.rear || v.vehicle == c.front) {
+        j.first_violation = v;
+        break;
+      }
+    }
+    collisions_.push_back(std::move(j));
+  }
+  for (const auto& v : states) previous_[v.id] = v;
+}
+
+}  // namespace row

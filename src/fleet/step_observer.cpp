@@ -1,0 +1,40 @@
+#include "row/fleet/step_observer.hpp"
+
+namespace row::fleet {
+
+std::size_t StepObserver::release(const ClockMaster& master,
+                                  const std::function<void(Step, const std::vector<Message>&)>& on_step) {
+  std::size_t released = 0;
+  for (;;) {
+    const auto total = master.written_in(next_);
+    if (!total || inbox_.count(next_) < *total) return released;
+    on_step(next_, inbox_.take(next_));
+    ++next_;
+    ++released;
+  }
+}
+
+void RunTally::add_step(const std::vector<Message>& messages) {
+  for (const auto& m : messages) {
+    if (const auto* r = std::get_if<MergeRequest>(&m)) {
+      if (answered_.emplace(std::make_pair(r->from, r->request_id), false).second) ++tallies_[r->from].requests;
+    } else if (const auto* a = std::get_if<MergeResponse>(&m)) {
+      auto it = answered_.find({a->to, a->request_id});
+      if (it == answered_.end() || it->second) continue;  // unknown or a repeated answer
+      it->second = true;
+      ++(a->decision == Decision::consent ? tallies_[a->to].consents : tallies_[a->to].rejects);
+    } else if (const auto* s = std::get_if<MergeStatus>(&m)) {
+      auto& t = tallies_[s->vehicle];
+      t.last_status = *s;
+      if (s->phase == MergePhase::returned) ++t.returns;
+      if (s->phase == MergePhase::completed) t.completed_at = s->stamp;
+    }
+  }
+  for (auto& [id, t] : tallies_) {
+    std::uint32_t unanswered = 0;
+    for (const auto& [key, answered] : answered_) unanswered += key.first == id && !answered;
+    t.unanswered = unanswered;
+  }
+}
+
+}  // namespace row::fleet

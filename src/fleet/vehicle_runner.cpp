@@ -1,0 +1,130 @@
+#include "row/fleet/vehicle_runner.hpp"
+
+#include <chrono>
+
+namespace row::fleet {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+}  // namespace
+
+const char* to_string(VehicleExit e) noexcept {
+  switch (e) {
+    case VehicleExit::ok: return "ok";
+    case VehicleExit::setup_error: return "setup_error";
+    case VehicleExit::clock_lost: return "clock_lost";
+    case VehicleExit::interrupted: return "interrupted";
+    case VehicleExit::merge_not_completed: return "merge_not_completed";
+    case VehicleExit::merge_aborted: return "merge_aborted";
+  }
+  return "unknown";
+}
+
+LockstepVehicle::LockstepVehicle(const scenario::Plan& plan, std::size_t index, transport::Transport& transport,
+                                 RunnerOptions options)
+    : plan_(plan),
+      index_(index),
+      transport_(transport),
+      options_(options),
+      vehicle_(plan.vehicles[index].setup, plan.params, Rng(plan.vehicles[index].seed)),
+      inbox_(plan.step) {}
+
+void LockstepVehicle::publish(const Message& m, Time now) {
+  transport_.publish(m, now);
+  ++written_;
+}
+
+bool LockstepVehicle::pump(const std::atomic<bool>& stop) {
+  if (stop.load()) return false;
+  transport_.wait_for(std::chrono::milliseconds{50});
+  scratch_.clear();
+  // Validation judges stamps against the newest tick's time: in lockstep, time is the clock master's.
+  const Time now = latest_tick_ ? latest_tick_->time : Time{0};
+  transport_.drain(now, scratch_);
+  for (auto& item : scratch_) {
+    if (auto* event = std::get_if<transport::PeerEvent>(&item)) {
+      if (!event->alive) {
+        if (auto it = perceived_.find(event->peer); it != perceived_.end()) it->second.lost = true;
+      }
+      continue;
+    }
+    const Message& m = std::get<Message>(item);
+    if (const auto* tick = std::get_if<ClockTick>(&m)) {
+      if (!latest_tick_ || tick->step > latest_tick_->step) latest_tick_ = *tick;
+      continue;
+    }
+    if (std::holds_alternative<StepReport>(m)) continue;
+    if (sender_of(m) == plan_.vehicles[index_].setup.id) continue;  // our own, should a vendor echo it
+    inbox_.add(m);
+  }
+  return true;
+}
+
+VehicleExit LockstepVehicle::run(const std::atomic<bool>& stop, std::string& why) {
+  const Step last = plan_.until / plan_.step;  // steps 0 .. last-1
+  const std::size_t others = plan_.vehicles.size() - 1;
+  const VehicleId& self = plan_.vehicles[index_].setup.id;
+
+  // Join: the initial state (step -1) reaches every vehicle from the transient-local history, however late it
+  // matches; "ready" once every other vehicle's initial state is here.
+  written_ = 0;
+  publish(vehicle_.state(), Time{0});
+  std::uint32_t written_previous = written_;
+  auto deadline = Clock::now() + options_.wait_bound;
+  while (inbox_.count(-1) < others) {
+    if (!pump(stop)) return VehicleExit::interrupted;
+    if (Clock::now() > deadline) {
+      why = "heard " + std::to_string(inbox_.count(-1)) + " of " + std::to_string(others) + " vehicles at start-up";
+      return VehicleExit::clock_lost;
+    }
+  }
+  transport_.publish(StepReport{self, ready_report, 0}, Time{0});
+
+  for (Step k = 0; k < last; ++k) {
+    // Wait for tick k and for every sample of step k-1 (expected counts our own, which we do not receive).
+    deadline = Clock::now() + options_.wait_bound;
+    auto complete = [&] {
+      return latest_tick_ && static_cast<Step>(latest_tick_->step) >= k &&
+             inbox_.count(k - 1) + written_previous >= latest_tick_->expected_samples;
+    };
+    while (!complete()) {
+      if (!pump(stop)) return VehicleExit::interrupted;
+      if (Clock::now() > deadline) {
+        why = latest_tick_ && static_cast<Step>(latest_tick_->step) >= k
+                  ? "step " + std::to_string(k) + ": " + std::to_string(inbox_.count(k - 1) + written_previous) +
+                        " of " + std::to_string(latest_tick_->expected_samples) + " samples of the previous step"
+                  : "no tick " + std::to_string(k) + " within " + std::to_string(options_.wait_bound.count()) + " ms";
+        return VehicleExit::clock_lost;
+      }
+    }
+    const Time now = step_time(k, plan_.step);
+    std::vector<Message> inbox;
+    for (auto& m : inbox_.take(k - 1)) {
+      if (const auto* s = std::get_if<VehicleState>(&m)) {
+        auto& p = perceived_[s->id];
+        p.state = *s;
+        p.lost = false;
+      } else {
+        inbox.push_back(std::move(m));
+      }
+    }
+    std::vector<Message> outbox;
+    vehicle_.step(now, plan_.step, perceived_, inbox, outbox);
+    written_ = 0;
+    for (const auto& m : outbox) publish(m, now);
+    publish(vehicle_.state(), now);
+    written_previous = written_;
+    transport_.publish(StepReport{self, static_cast<std::uint64_t>(k + 1), written_}, now);
+  }
+
+  if (const auto* s = vehicle_.strategy()) {
+    if (s->stage() == Stage::completed) return VehicleExit::ok;
+    if (s->stage() == Stage::aborted) return VehicleExit::merge_aborted;
+    why = std::string("ended in stage ") + to_string(s->stage());
+    return VehicleExit::merge_not_completed;
+  }
+  return VehicleExit::ok;
+}
+
+}  // namespace row::fleet

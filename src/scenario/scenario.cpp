@@ -1,0 +1,257 @@
+#include "row/scenario/scenario.hpp"
+
+#include <google/protobuf/io/tokenizer.h>
+#include <google/protobuf/text_format.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "row/core/areas.hpp"
+#include "row/scenario.pb.h"
+#include "row/sim/traffic.hpp"
+#include "row/transport/validation.hpp"
+
+namespace row::scenario {
+namespace {
+
+namespace pb = ::row::pb;
+
+class Collector final : public google::protobuf::io::ErrorCollector {
+ public:
+  Collector(std::string file, std::vector<Problem>& out) : file_(std::move(file)), out_(out) {}
+  void AddError(int line, google::protobuf::io::ColumnNumber column, const std::string& message) override {
+    out_.push_back(Problem{file_, line + 1, column + 1, message});
+  }
+  void AddWarning(int line, google::protobuf::io::ColumnNumber column, const std::string& message) override {
+    out_.push_back(Problem{file_, line + 1, column + 1, "warning: " + message});
+  }
+
+ private:
+  std::string file_;
+  std::vector<Problem>& out_;
+};
+
+// Where each message of the parsed tree started, for problems found after parsing.
+using Locations = google::protobuf::TextFormat::ParseInfoTree;
+
+int line_of(const Locations& tree, const google::protobuf::Message& m, const char* field, int index = -1) {
+  const auto* f = m.GetDescriptor()->FindFieldByName(field);
+  if (!f) return 0;
+  const auto loc = tree.GetLocation(f, index);
+  return loc.line >= 0 ? loc.line + 1 : 0;
+}
+
+void apply(const pb::Params& in, row::Params& p) {
+  if (in.has_vehicle_length_m()) p.vehicle_length_m = in.vehicle_length_m();
+  if (in.has_a_max_accel_mps2()) p.a_max_accel_mps2 = in.a_max_accel_mps2();
+  if (in.has_a_min_brake_mps2()) p.a_min_brake_mps2 = in.a_min_brake_mps2();
+  if (in.has_a_max_brake_mps2()) p.a_max_brake_mps2 = in.a_max_brake_mps2();
+  if (in.has_rho_s()) p.rho_s = in.rho_s();
+  if (in.has_rho_human_s()) p.rho_human_s = in.rho_human_s();
+  if (in.has_v_max_mps()) p.v_max_mps = in.v_max_mps();
+  if (in.has_feedback_window_s() && std::isfinite(in.feedback_window_s())) {
+    p.feedback_window = from_seconds(in.feedback_window_s());
+  }
+  if (in.has_lateral_duration_s()) p.lateral_duration_s = in.lateral_duration_s();
+  if (in.has_lane_entry_progress()) p.lane_entry_progress = in.lane_entry_progress();
+  if (in.has_accel_tolerance_mps2()) p.accel_tolerance_mps2 = in.accel_tolerance_mps2();
+  if (in.has_state_freshness_s() && std::isfinite(in.state_freshness_s())) {
+    p.state_freshness = from_seconds(in.state_freshness_s());
+  }
+  if (in.has_comfort_brake_mps2()) p.comfort_brake_mps2 = in.comfort_brake_mps2();
+  if (in.has_search_horizon_m()) p.search_horizon_m = in.search_horizon_m();
+  if (in.has_drop_back_speed_delta_mps()) p.drop_back_speed_delta_mps = in.drop_back_speed_delta_mps();
+}
+
+ResponderKind responder_of(pb::Responder r) {
+  switch (r) {
+    case pb::PROBABILISTIC: return ResponderKind::probabilistic;
+    case pb::HUMAN: return ResponderKind::human;
+    default: return ResponderKind::rational;
+  }
+}
+
+bool known_vendor(const std::string& v) {
+  return v == "cyclonedds" || v == "fastdds" || v == "inproc" || v == "mixed";
+}
+
+constexpr LaneIndex kLaneCount = 4;  // L0..L3 (Fig 11); the seam's validation allows the same
+
+}  // namespace
+
+std::string to_string(const Problem& p) {
+  std::ostringstream os;
+  os << p.file;
+  if (p.line > 0) os << ':' << p.line;
+  if (p.line > 0 && p.column > 0) os << ':' << p.column;
+  os << ": " << p.message;
+  return os.str();
+}
+
+std::uint64_t vehicle_seed(std::uint64_t seed, std::size_t index) noexcept {
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL * (static_cast<std::uint64_t>(index) + 1);
+  z = (z ^ (z >> 30U)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27U)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31U);
+}
+
+PlanOrProblems parse(const std::string& text, const std::string& file, const Overrides& overrides) {
+  std::vector<Problem> problems;
+  pb::Scenario s;
+  Locations where;
+  Collector collector(file, problems);
+  google::protobuf::TextFormat::Parser parser;
+  parser.RecordErrorsTo(&collector);
+  parser.WriteLocationsTo(&where);
+  if (!parser.ParseFromString(text, &s)) {
+    if (problems.empty()) problems.push_back(Problem{file, 0, 0, "not a valid scenario"});
+    return problems;
+  }
+  auto problem = [&](int line, std::string message) { problems.push_back(Problem{file, line, 0, std::move(message)}); };
+
+  Plan plan;
+  plan.name = s.name();
+  if (s.schema_version() != 1) problem(line_of(where, s, "schema_version"), "schema_version must be 1");
+  plan.seed = overrides.seed.value_or(s.seed());
+  plan.vendor = overrides.vendor.value_or(s.vendor().empty() ? "cyclonedds" : s.vendor());
+  if (!known_vendor(plan.vendor)) {
+    problem(line_of(where, s, "vendor"), "vendor '" + plan.vendor + "' is not cyclonedds, fastdds, inproc or mixed");
+  }
+  plan.clock = s.clock() == pb::REALTIME ? ClockMode::realtime : ClockMode::lockstep;
+  const double step_s = s.step_s() == 0.0 ? 0.1 : s.step_s();
+  if (!(std::isfinite(step_s) && step_s >= 0.001 && step_s <= 1.0)) {
+    problem(line_of(where, s, "step_s"), "step_s must lie in [0.001, 1] s");
+  } else {
+    plan.step = from_seconds(step_s);
+  }
+  const double until_s = overrides.until_s.value_or(s.until_s() == 0.0 ? 60.0 : s.until_s());
+  if (!(std::isfinite(until_s) && until_s > 0.0 && until_s <= 86400.0)) {
+    problem(line_of(where, s, "until_s"), "until_s must lie in (0, 86400] s");
+  } else {
+    plan.until = from_seconds(until_s);
+  }
+  plan.domain_id = static_cast<int>(s.domain_id());
+  if (s.domain_id() > 232) problem(line_of(where, s, "domain_id"), "domain_id must be at most 232");
+  apply(s.params(), plan.params);
+  if (auto bad = validate(plan.params)) problem(line_of(where, s, "params"), *bad);
+  if (!problems.empty()) return problems;  // later checks need valid parameters
+
+  const Params& p = plan.params;
+  std::set<std::string> ids;
+  auto check_vehicle = [&](const VehicleSetup& v, int line) {
+    if (!transport::valid_vehicle_id(v.id)) problem(line, "vehicle id '" + v.id + "' is not 1..31 of [A-Za-z0-9_-]");
+    if (!ids.insert(v.id).second) problem(line, "vehicle id '" + v.id + "' is used twice");
+    if (v.lane < 0 || v.lane >= kLaneCount) problem(line, "lane " + std::to_string(v.lane) + " is not 0..3");
+    if (!speed_in_range(v.speed_mps, p) || !speed_in_range(v.desired_speed_mps, p)) {
+      problem(line, "vehicle '" + v.id + "': speeds must lie in [0, v_max]");
+    }
+    if (!std::isfinite(v.position_m)) problem(line, "vehicle '" + v.id + "': position must be finite");
+    if (v.role == Role::merging &&
+        (v.target_lane < 0 || v.target_lane >= kLaneCount || std::abs(v.target_lane - v.lane) != 1)) {
+      problem(line, "vehicle '" + v.id + "': target_lane must be a lane next to lane " + std::to_string(v.lane));
+    }
+    if (v.role == Role::driving && !(v.consent_probability >= 0.0 && v.consent_probability <= 1.0)) {
+      problem(line, "vehicle '" + v.id + "': consent_probability must lie in [0, 1]");
+    }
+  };
+
+  for (int i = 0; i < s.vehicles_size(); ++i) {
+    const auto& in = s.vehicles(i);
+    const int line = line_of(where, s, "vehicles", i);
+    VehicleSetup v;
+    v.id = in.id();
+    v.lane = in.lane();
+    v.position_m = in.position_m();
+    v.speed_mps = in.speed_mps();
+    v.desired_speed_mps = in.has_desired_speed_mps() ? in.desired_speed_mps() : in.speed_mps();
+    if (in.has_merging()) {
+      v.role = Role::merging;
+      v.strategy = in.merging().strategy() == pb::RSS ? StrategyKind::rss : StrategyKind::new_strategy;
+      v.target_lane = in.merging().target_lane();
+    } else {
+      v.role = Role::driving;
+      v.responder = responder_of(in.driving().responder());
+      v.consent_probability = in.driving().has_consent_probability() ? in.driving().consent_probability() : 1.0;
+    }
+    check_vehicle(v, line);
+    plan.vehicles.push_back(PlannedVehicle{v, "", 0});
+  }
+
+  Rng traffic_rng(plan.seed);
+  for (int i = 0; i < s.traffic_size(); ++i) {
+    const auto& in = s.traffic(i);
+    const int line = line_of(where, s, "traffic", i);
+    sim::TrafficSpec spec;
+    spec.lane = in.lane();
+    spec.flow_veh_h = overrides.flow_veh_h.value_or(in.flow_veh_h());
+    spec.sigma = in.has_sigma() ? in.sigma() : 0.8;
+    spec.speed_mps = in.speed_mps();
+    spec.from_m = in.from_m();
+    spec.to_m = in.to_m();
+    spec.responder = responder_of(in.driving().responder());
+    spec.consent_probability = in.driving().has_consent_probability() ? in.driving().consent_probability() : 1.0;
+    const std::string prefix = in.id_prefix().empty() ? "t" : in.id_prefix();
+    spec.id_prefix = prefix.c_str();
+    if (!(std::isfinite(spec.flow_veh_h) && spec.flow_veh_h >= 10.0 && spec.flow_veh_h <= 5000.0)) {
+      problem(line, "traffic flow_veh_h must lie in [10, 5000]");
+      continue;
+    }
+    if (!(std::isfinite(spec.sigma) && spec.sigma > 0.0 && spec.sigma < 3.0)) {
+      problem(line, "traffic sigma must lie in (0, 3)");
+      continue;
+    }
+    if (!(std::isfinite(spec.from_m) && std::isfinite(spec.to_m) && spec.from_m < spec.to_m &&
+          spec.to_m - spec.from_m <= 1.0e5)) {
+      problem(line, "traffic needs finite from_m < to_m, at most 100 km apart");
+      continue;
+    }
+    Rng block = traffic_rng.split();
+    auto generated = sim::generate_traffic(spec, p, block);
+    if (in.max_vehicles() > 0 && generated.size() > in.max_vehicles()) generated.resize(in.max_vehicles());
+    for (auto& v : generated) {
+      check_vehicle(v, line);
+      plan.vehicles.push_back(PlannedVehicle{std::move(v), "", 0});
+    }
+  }
+  if (overrides.vehicles && plan.vehicles.size() > *overrides.vehicles) plan.vehicles.resize(*overrides.vehicles);
+  if (plan.vehicles.empty()) problem(0, "the scenario has no vehicles");
+  if (!problems.empty()) return problems;
+
+  for (std::size_t i = 0; i < plan.vehicles.size(); ++i) {
+    auto& v = plan.vehicles[i];
+    v.seed = vehicle_seed(plan.seed, i);
+    v.vendor = plan.vendor == "mixed" ? (i % 2 == 0 ? "cyclonedds" : "fastdds") : plan.vendor;
+  }
+  return plan;
+}
+
+PlanOrProblems load(const std::string& path, const Overrides& overrides) {
+  std::ifstream in(path);
+  if (!in) return std::vector<Problem>{Problem{path, 0, 0, "cannot read the file"}};
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse(text.str(), path, overrides);
+}
+
+const std::string& default_scenario_text() {
+  static const std::string text = R"(# The paper's Fig 2 situation: V_ego in L1 merges into log-normal traffic in L2 (1200 veh/h).
+schema_version: 1
+name: "fig2-default"
+seed: 1
+vendor: "cyclonedds"
+clock: LOCKSTEP
+step_s: 0.1
+until_s: 120
+vehicles { id: "ego" lane: 1 position_m: 0 speed_mps: 20 merging { strategy: NEW target_lane: 2 } }
+vehicles { id: "l1" lane: 1 position_m: 150 speed_mps: 20 driving { responder: RATIONAL } }
+traffic {
+  lane: 2 flow_veh_h: 1200 speed_mps: 20 from_m: -900 to_m: 300 id_prefix: "t" max_vehicles: 19
+  driving { responder: PROBABILISTIC consent_probability: 0.5 }
+}
+)";
+  return text;
+}
+
+}  // namespace row::scenario
