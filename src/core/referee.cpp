@@ -50,13 +50,19 @@ void Referee::observe(const Message& m) {
   } else if (const auto* a = std::get_if<MergeResponse>(&m)) {
     // Only an answer from the addressee counts.
     const auto it = requests_.find({a->to, a->request_id});
-    if (it != requests_.end() && it->second == a->from && a->decision == Decision::consent) granted_[a->from] = a->to;
+    if (it != requests_.end() && it->second == a->from) {
+      if (a->decision == Decision::consent) granted_[a->from] = a->to;
+      if (a->decision == Decision::reject) rejected_.insert({a->to, a->request_id});
+    }
   } else if (const auto* s = std::get_if<MergeStatus>(&m)) {
     if (s->phase == MergePhase::started) {
       started_[s->vehicle] = *s;
-      if (s->reason == StatusReason::acquiesced) {
+      // Consent read from f2's motion (no message) and acquiescence both grant the area, unless f2 said no.
+      if (s->reason == StatusReason::acquiesced || s->reason == StatusReason::consented) {
         const auto it = requests_.find({s->vehicle, s->request_id});
-        if (it != requests_.end()) granted_[it->second] = s->vehicle;
+        if (it != requests_.end() && rejected_.count({s->vehicle, s->request_id}) == 0) {
+          granted_[it->second] = s->vehicle;
+        }
       }
     } else {
       for (auto it = granted_.begin(); it != granted_.end();) {
@@ -116,6 +122,7 @@ void Referee::judge(Time now, const std::vector<VehicleState>& states) {
     if (x.accel_mps2 <= p.accel_tolerance_mps2) continue;
     for (const auto& y : states) {
       if (y.id == x.id || y.position_m <= x.position_m || !(occupies_lane(y, x.lane))) continue;
+      if (x.speed_mps <= y.speed_mps) continue;  // accelerating but not closing in: no area is entered
       const double d = gap_ahead(x, y, p);
       if (d > p.search_horizon_m) continue;
       const auto g = granted_.find(x.id);

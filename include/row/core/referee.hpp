@@ -8,10 +8,12 @@
 /// - entered_forbidden_area: a lateral move started with d(ego, f2) < F(f2, ego) (Eq 6) or d(ego, l2) < F(l2, ego)
 ///   (Eq 5) in the target lane;
 /// - entered_negotiable_area: a lateral move started with F(f2,ego) <= d(ego, f2) < F+N (Eq 7) without f2's consent
-///   or acquiescence (a started status naming a request to that f2);
-/// - entered_granted_area: a follower that granted its negotiable area accelerates while the grantee is within it
-///   (Section 6.2.1);
-/// - closed_into_forbidden_area: a follower accelerates while inside its leader's forbidden area (Eq 1-1).
+///   or acquiescence (a started status naming a request to that f2 that f2 did not reject: consent may be read from
+///   f2's motion, Section 3.5.2);
+/// - entered_granted_area: a follower that granted its negotiable area accelerates, faster than the grantee, while
+///   the grantee is within it (Section 6.2.1);
+/// - closed_into_forbidden_area: a follower accelerates, faster than its leader, while inside the leader's
+///   forbidden area (Eq 1-1).
 
 #include <map>
 #include <optional>
@@ -77,6 +79,7 @@ class Referee {
   std::map<VehicleId, VehicleState> previous_;                // states at the previous judge()
   std::map<std::pair<VehicleId, RequestId>, VehicleId> requests_;  // (requester, id) -> addressee
   std::map<VehicleId, VehicleId> granted_;                     // responder -> grantee (explicit or silent)
+  std::set<std::pair<VehicleId, RequestId>> rejected_;         // requests their addressee rejected explicitly
   std::map<VehicleId, MergeStatus> started_;                   // newest started status per vehicle
   std::set<std::pair<VehicleId, VehicleId>> collided_;         // pairs already reported
   std::set<std::tuple<VehicleId, VehicleId, ViolationKind>> reported_;
