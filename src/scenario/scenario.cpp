@@ -247,7 +247,7 @@ until_s: 120
 vehicles { id: "ego" lane: 1 position_m: 0 speed_mps: 20 merging { strategy: NEW target_lane: 2 } }
 vehicles { id: "l1" lane: 1 position_m: 150 speed_mps: 20 driving { responder: RATIONAL } }
 traffic {
-  lane: 2 flow_veh_h: 1200 speed_mps: 20 from_m: -900 to_m: 300 id_prefix: "t" max_vehicles: 19
+  lane: 2 flow_veh_h: 1200 speed_mps: 20 from_m: -1300 to_m: 300 id_prefix: "t" max_vehicles: 19
   driving { responder: PROBABILISTIC consent_probability: 0.5 }
 }
 )";

@@ -5,13 +5,15 @@ namespace row::transport {
 
 TopicQos qos_of(Topic t) noexcept {
   switch (t) {
-    // Periodic state: only the newest sample matters (keep-last 1), but reliable, so that in lockstep every vehicle
-    // hears each peer's state of step k before it computes step k+1.
-    // Every topic is transient-local: a sample written before a reader matched (discovery is per endpoint and
-    // finishes at different times for different topics) still reaches it, from the writer's history.
-    case Topic::vehicle_state: return {true, true, 1};
-    // The turn signal is a state too; transient-local so that a vehicle that joins late sees signals already on.
-    case Topic::merge_intent: return {true, true, 1};
+    // Every topic is reliable and transient-local: a sample written before a reader matched (discovery is per
+    // endpoint and finishes at different times for different topics) still reaches it, from the writer's history.
+    //
+    // Periodic state: the newest sample is what matters, but keep-last 4, not 1: in lockstep a fast vehicle may
+    // write its state of step k+1 before a slow peer has received (acknowledged) its state of step k, and with
+    // depth 1 the writer would replace the unacknowledged sample and the peer would never get it.
+    case Topic::vehicle_state: return {true, true, 4};
+    // The turn signal is a state too (a vehicle that joins late sees signals already on); the same depth reasoning.
+    case Topic::merge_intent: return {true, true, 4};
     // Negotiation messages must not be lost within the 3 s feedback window: reliable, and deep enough per
     // requester that a burst (request, cancel, retry) is never overwritten before it is read.
     case Topic::merge_request: return {true, true, 16};

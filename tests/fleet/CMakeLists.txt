@@ -1,3 +1,23 @@
 row_add_test(test_lockstep test_lockstep.cpp LIBS row::fleet)
 row_add_test(test_clock_master test_clock_master.cpp LIBS row::fleet)
 row_add_test(test_inproc_run test_inproc_run.cpp LIBS row::fleet)
+
+# Fleets of processes over DDS, once per vendor (and mixed), each in a network namespace and domain of its own.
+add_executable(test_fleet_processes test_fleet_processes.cpp)
+target_link_libraries(test_fleet_processes PRIVATE GTest::gtest)
+row_set_warnings(test_fleet_processes)
+function(row_add_fleet_test vendor domain)
+  add_test(NAME fleet_processes.${vendor}
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/netns-run $<TARGET_FILE:test_fleet_processes>
+                   --row=$<TARGET_FILE:row> --vendor=${vendor} --domain=${domain} ${ARGN})
+  set_tests_properties(fleet_processes.${vendor} PROPERTIES LABELS "transport;fleet;${vendor}" TIMEOUT 400)
+endfunction()
+if(ROW_WITH_CYCLONEDDS)
+  row_add_fleet_test(cyclonedds 71)
+endif()
+if(ROW_WITH_FASTDDS)
+  row_add_fleet_test(fastdds 72 --gtest_filter=*Merges*)
+endif()
+if(ROW_WITH_CYCLONEDDS AND ROW_WITH_FASTDDS)
+  row_add_fleet_test(mixed 73 --gtest_filter=*Merges*)
+endif()
