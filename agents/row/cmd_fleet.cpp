@@ -112,7 +112,7 @@ void add_fleet(CLI::App& app, Context& context) {
     settings.self_exe = self_exe();
     settings.startup_bound = std::chrono::milliseconds{static_cast<long long>(o->startup_s * 1000)};
     settings.step_bound = std::chrono::milliseconds{static_cast<long long>(o->step_s * 1000)};
-    settings.progress = !o->quiet;
+    settings.progress = !o->quiet && ::isatty(2);  // a progress line only where a person watches
 
     Referee referee(plan->params);
     fleet::RunTally tally;
