@@ -15,8 +15,9 @@
   - Discovery: the standard SPDP multicast group 239.255.0.1 on lo (lo lacks the MULTICAST flag, but the kernel
     delivers multicast on it; Cyclone DDS discovers through the same group, so the vendors find each other), plus
     unicast initial peers on 127.0.0.1 for the first maxInitialPeersRange (4) participant ids of each domain, a
-    fallback only: every announcement goes to each of those ports, so a large range costs packets (32 ports made
-    380 packets/s for one idle participant, 4 ports 44).
+    fallback only: every announcement goes to each of those ports (and draws an ICMP "port unreachable" from each
+    closed one), so a large range costs packets. The backend gives the multicast peer its port (Fast DDS 2.9.1
+    would give it the unicast ports of the range).
   - User data: unicast on 127.0.0.1 only (no user multicast).
   - The domain id is not set here: the backend passes BackendConfig::domain_id. Nor is the participant lease: the
     backend sets it from BackendConfig::liveliness_lease (it is how a killed peer is detected), overriding any

@@ -75,6 +75,8 @@ void add_fleet(CLI::App& app, Context& context) {
   struct Options {
     PlanOptions plan;
     bool quiet = false;
+    bool no_spawn = false;
+    std::string vendor_config;
     double startup_s = 20.0;
     double step_s = 10.0;
   };
@@ -82,6 +84,9 @@ void add_fleet(CLI::App& app, Context& context) {
   CLI::App* cmd = app.add_subcommand("fleet", "Run a scenario as a fleet of vehicle processes over DDS");
   o->plan.add_to(*cmd, true);
   cmd->add_flag("--quiet", o->quiet, "no progress line");
+  cmd->add_flag("--no-spawn", o->no_spawn,
+                "start no vehicle processes: they are started elsewhere (containers, other hosts) with `row vehicle`");
+  cmd->add_option("--vendor-config", o->vendor_config, "a vendor XML file for the fleet's own participant");
   cmd->add_option("--startup-bound", o->startup_s, "every vehicle must join within this, wall s")->capture_default_str();
   cmd->add_option("--step-bound", o->step_s, "every vehicle must report a step within this, wall s")
       ->capture_default_str();
@@ -112,7 +117,9 @@ void add_fleet(CLI::App& app, Context& context) {
     settings.self_exe = self_exe();
     settings.startup_bound = std::chrono::milliseconds{static_cast<long long>(o->startup_s * 1000)};
     settings.step_bound = std::chrono::milliseconds{static_cast<long long>(o->step_s * 1000)};
-    settings.progress = !o->quiet && ::isatty(2);  // a progress line only where a person watches
+    settings.progress = !o->quiet && ::isatty(2);
+    settings.spawn = !o->no_spawn;
+    settings.vendor_config = o->vendor_config;  // a progress line only where a person watches
 
     Referee referee(plan->params);
     fleet::RunTally tally;

@@ -50,6 +50,7 @@ FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings,
   transport::BackendConfig config;
   config.domain_id = plan.domain_id;
   config.participant_name = "fleet";
+  config.vendor_config_file = settings.vendor_config;
   auto opened = transport::Transport::open(plan.vendor == "mixed" ? "cyclonedds" : plan.vendor, config);
   if (auto* e = std::get_if<transport::Error>(&opened)) {
     result.end = FleetResult::End::setup_error;
@@ -64,7 +65,7 @@ FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings,
   fleet::StepObserver observer(plan.step);
 
   Children children;
-  for (std::size_t i = 0; i < plan.vehicles.size(); ++i) {
+  for (std::size_t i = 0; settings.spawn && i < plan.vehicles.size(); ++i) {
     std::vector<std::string> argv{settings.self_exe, "vehicle", "--index=" + std::to_string(i),
                                   "--wait-bound=" + std::to_string(settings.step_bound.count())};
     argv.insert(argv.end(), settings.vehicle_args.begin(), settings.vehicle_args.end());

@@ -19,6 +19,8 @@ struct FleetSettings {
   std::chrono::milliseconds startup_bound{15000};  ///< every vehicle ready within this
   std::chrono::milliseconds step_bound{10000};     ///< every report of a step within this
   bool progress = true;
+  bool spawn = true;                           ///< false: the vehicles are started elsewhere (containers, hosts)
+  std::string vendor_config;                   ///< the fleet participant's vendor XML; empty: loopback only
 };
 
 struct FleetResult {

@@ -21,3 +21,9 @@ endif()
 if(ROW_WITH_CYCLONEDDS AND ROW_WITH_FASTDDS)
   row_add_fleet_test(mixed 73 --gtest_filter=*Merges*)
 endif()
+if(ROW_WITH_CYCLONEDDS)
+  add_test(NAME fleet_no_spawn.cyclonedds
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/netns-run ${CMAKE_CURRENT_SOURCE_DIR}/no_spawn.sh $<TARGET_FILE:row>
+                   ${PROJECT_SOURCE_DIR}/docker/scenario.textproto 74)
+  set_tests_properties(fleet_no_spawn.cyclonedds PROPERTIES LABELS "transport;fleet;cyclonedds" TIMEOUT 120)
+endif()
