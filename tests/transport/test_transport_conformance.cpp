@@ -447,8 +447,45 @@ TEST_F(Conformance, NegotiationWithAnotherProcessInBothRoles) {
 }  // namespace
 }  // namespace row::transport
 
+namespace row::transport {
+namespace {
+
+// Vendor files in /dev/shm (Fast DDS's shared-memory segments and locks, Cyclone's iceoryx): none may be left
+// behind by the suite, killed probes included.
+std::set<std::string> vendor_shm_files() {
+  std::set<std::string> out;
+  if (DIR* d = ::opendir("/dev/shm")) {
+    while (const dirent* e = ::readdir(d)) {
+      const std::string name = e->d_name;
+      if (name.find("fastrtps") != std::string::npos || name.find("fast_datasharing") != std::string::npos ||
+          name.find("iceoryx") != std::string::npos) {
+        out.insert(name);
+      }
+    }
+    ::closedir(d);
+  }
+  return out;
+}
+
+class SharedMemoryIsClean : public ::testing::Environment {
+ public:
+  void SetUp() override { before_ = vendor_shm_files(); }
+  void TearDown() override {
+    for (const auto& f : vendor_shm_files()) {
+      EXPECT_TRUE(before_.count(f)) << "/dev/shm/" << f << " was left behind";
+    }
+  }
+
+ private:
+  std::set<std::string> before_;
+};
+
+}  // namespace
+}  // namespace row::transport
+
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
+  ::testing::AddGlobalTestEnvironment(new row::transport::SharedMemoryIsClean);
   using row::transport::g_options;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];

@@ -1,14 +1,18 @@
 // A peer process for the transport conformance suite. It opens one backend and, by role:
 //   state      publishes its VehicleState at --rate Hz until killed (peer-loss tests);
 //   responder  publishes state and answers MergeRequests to --id with a rational ResponderEndpoint;
-//   requester  publishes state, asks --peer once, and exits 0 when the negotiation ends consented (1 otherwise).
+//   requester  publishes state, asks --peer once, and exits 0 when the negotiation ends consented (1 otherwise);
+//   pinger     waits for --peer (a responder), then sends --count requests one after the other and prints the
+//              round trip request -> response (min, p50, p90, p99, max in microseconds). docs/transport.md quotes it.
 // It stamps with the host's monotonic clock, as the suite does.
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "row/protocol/requester.hpp"
 #include "row/protocol/responder.hpp"
@@ -24,6 +28,60 @@ std::string arg(int argc, char** argv, const char* name, const char* fallback) {
   return fallback;
 }
 
+// Round trips of `count` requests to `peer`, one at a time, after the peer's state was seen.
+int ping(row::transport::Transport& t, const std::string& id, const std::string& peer, int count, double limit_s) {
+  using namespace row;
+  using namespace std::chrono;
+  using Clock = steady_clock;
+  auto now = [] { return duration_cast<Time>(Clock::now().time_since_epoch()); };
+  const auto give_up = Clock::now() + duration_cast<Clock::duration>(duration<double>(limit_s));
+  std::vector<transport::Incoming> in;
+  bool seen = false;
+  while (!seen && Clock::now() < give_up) {
+    t.wait_for(milliseconds{50});
+    in.clear();
+    t.drain(now(), in);
+    for (const auto& item : in) {
+      if (const auto* m = std::get_if<Message>(&item); m && sender_of(*m) == peer) seen = true;
+    }
+  }
+  if (!seen) {
+    std::fprintf(stderr, "pinger: never heard %s\n", peer.c_str());
+    return 1;
+  }
+  std::this_thread::sleep_for(milliseconds{500});  // let every endpoint match
+  std::vector<double> rtt_us;
+  for (int i = 1; i <= count && Clock::now() < give_up; ++i) {
+    MergeRequest r;
+    r.request_id = static_cast<RequestId>(i);
+    r.from = id;
+    r.to = peer;
+    r.target_lane = 2;
+    r.sent_at = now();
+    const auto sent = Clock::now();
+    t.publish(r, r.sent_at);
+    bool answered = false;
+    while (!answered && Clock::now() < give_up) {
+      t.wait_for(milliseconds{100});
+      in.clear();
+      t.drain(now(), in);
+      for (const auto& item : in) {
+        const auto* m = std::get_if<Message>(&item);
+        if (const auto* a = m ? std::get_if<MergeResponse>(m) : nullptr; a && a->request_id == r.request_id) {
+          answered = true;
+        }
+      }
+    }
+    if (answered) rtt_us.push_back(duration<double, std::micro>(Clock::now() - sent).count());
+  }
+  if (rtt_us.empty()) return 1;
+  std::sort(rtt_us.begin(), rtt_us.end());
+  auto q = [&](double p) { return rtt_us[std::min(rtt_us.size() - 1, static_cast<std::size_t>(p * rtt_us.size()))]; };
+  std::printf("round trips %zu of %d: min %.0f p50 %.0f p90 %.0f p99 %.0f max %.0f us\n", rtt_us.size(), count,
+              rtt_us.front(), q(0.5), q(0.9), q(0.99), rtt_us.back());
+  return static_cast<int>(rtt_us.size()) == count ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -36,6 +94,7 @@ int main(int argc, char** argv) {
   const int domain = std::atoi(arg(argc, argv, "--domain", "0").c_str());
   const double rate = std::atof(arg(argc, argv, "--rate", "20").c_str());
   const double limit_s = std::atof(arg(argc, argv, "--limit", "30").c_str());
+  const int count = std::atoi(arg(argc, argv, "--count", "1000").c_str());
 
   transport::BackendConfig config;
   config.domain_id = domain;
@@ -61,6 +120,7 @@ int main(int argc, char** argv) {
   self.speed_mps = 20.0;
   const auto period = duration_cast<nanoseconds>(duration<double>(1.0 / rate));
   std::vector<transport::Incoming> in;
+  if (role == "pinger") return ping(t, id, peer, count, limit_s);
   std::printf("ready\n");
   std::fflush(stdout);
   while (elapsed_s() < limit_s) {
