@@ -108,8 +108,9 @@ void add_fleet(CLI::App& app, Context& context) {
     }
     if (!child.domain) child.domain = plan->domain_id;
 
-    std::printf("row fleet: scenario %s, %zu vehicles, vendor %s, lockstep %.3f s for %.1f s, seed %llu, domain %d\n",
-                plan->name.c_str(), plan->vehicles.size(), plan->vendor.c_str(), to_seconds(plan->step),
+    std::printf("row fleet: scenario %s, %zu vehicles, vendor %s, %s steps of %.3f s for %.1f s, seed %llu, domain %d\n",
+                plan->name.c_str(), plan->vehicles.size(), plan->vendor.c_str(),
+                plan->clock == scenario::ClockMode::lockstep ? "lockstep" : "real-time", to_seconds(plan->step),
                 to_seconds(plan->until), static_cast<unsigned long long>(plan->seed), plan->domain_id);
     std::fflush(stdout);
     FleetSettings settings;

@@ -1,5 +1,6 @@
 // row vehicle: one process is one vehicle of a scenario, stepped by the lockstep clock over DDS.
 #include <iostream>
+#include <thread>
 
 #include "commands.hpp"
 #include "plan_options.hpp"
@@ -15,6 +16,7 @@ void add_vehicle(CLI::App& app, Context& context) {
     std::optional<std::size_t> index;
     std::string vendor_config;
     int wait_bound_ms = 10000;
+    std::optional<std::int64_t> epoch_ns;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("vehicle", "Run one vehicle of a scenario as this process (row fleet starts these)");
@@ -23,6 +25,9 @@ void add_vehicle(CLI::App& app, Context& context) {
   cmd->add_option("--index", o->index, "the vehicle's position in the scenario's vehicle list (instead of --id)");
   cmd->add_option("--vendor-config", o->vendor_config, "a vendor XML file of your own (default: loopback only)");
   cmd->add_option("--wait-bound", o->wait_bound_ms, "longest wait for the clock, ms")->capture_default_str();
+  cmd->add_option("--epoch-ns", o->epoch_ns,
+                  "real-time scenarios: the wall-clock instant (ns since 1970, CLOCK_REALTIME) of run time 0; "
+                  "default: now");
   cmd->footer("Exit codes: 0 ok (a merging vehicle reached its target lane), 2 setup error, 3 clock lost, "
               "4 interrupted, 10 merge not completed, 11 merge aborted.");
   cmd->callback([o, &context] {
@@ -57,8 +62,23 @@ void add_vehicle(CLI::App& app, Context& context) {
     options.wait_bound = std::chrono::milliseconds{o->wait_bound_ms};
     fleet::LockstepVehicle runner(*plan, index, t, options);
     std::string why;
-    const auto result = runner.run(stop, why);
-    if (!why.empty()) std::cerr << "row vehicle " << me.setup.id << ": " << to_string(result) << ": " << why << '\n';
+    fleet::VehicleExit result;
+    if (plan->clock == scenario::ClockMode::realtime) {
+      using namespace std::chrono;
+      const system_clock::time_point epoch{duration_cast<system_clock::duration>(
+          nanoseconds{o->epoch_ns.value_or(duration_cast<nanoseconds>(system_clock::now().time_since_epoch()).count())})};
+      fleet::RunClock clock;
+      clock.now = [epoch] { return duration_cast<Time>(system_clock::now() - epoch); };
+      clock.sleep_until = [epoch](Time at) {
+        std::this_thread::sleep_until(epoch + duration_cast<system_clock::duration>(at));
+      };
+      result = runner.run_realtime(stop, clock, why);
+    } else {
+      result = runner.run(stop, why);
+    }
+    const bool lane_change_outcome =
+        result == fleet::VehicleExit::merge_not_completed || result == fleet::VehicleExit::merge_aborted;
+    if (!why.empty() && !lane_change_outcome) std::cerr << "row vehicle " << me.setup.id << ": " << to_string(result) << ": " << why << '\n';
     context.exit_code = static_cast<int>(result);
   });
 }

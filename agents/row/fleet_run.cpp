@@ -26,6 +26,46 @@ void show_progress(fleet::Step done, fleet::Step last, const scenario::Plan& pla
   std::fflush(stderr);
 }
 
+// Real time: no clock master. Step k is released once the wall clock is two steps and a grace period past it,
+// with whatever arrived; the run ends a second after its last step.
+void run_realtime_observer(const scenario::Plan& plan, const FleetSettings& settings, const std::atomic<bool>& stop,
+                           transport::Transport& t, Children& children,
+                           std::chrono::system_clock::time_point epoch, const fleet::StepSink& on_step,
+                           FleetResult& result) {
+  using std::chrono::system_clock;
+  const fleet::Step last = plan.until / plan.step;
+  const auto grace = std::chrono::milliseconds{200};
+  fleet::StepInbox inbox(plan.step);
+  std::vector<transport::Incoming> in;
+  fleet::Step next = -1;
+  while (next < last) {
+    if (stop.load()) {
+      result.end = FleetResult::End::interrupted;
+      result.why = "interrupted";
+      return;
+    }
+    t.wait_for(std::chrono::milliseconds{20});
+    const auto run_time = std::chrono::duration_cast<Time>(system_clock::now() - epoch);
+    in.clear();
+    t.drain(run_time, in);
+    for (const auto& item : in) {
+      if (const auto* m = std::get_if<Message>(&item)) inbox.add(*m);
+    }
+    while (next < last && run_time > fleet::step_time(next + 2, plan.step) + grace) {
+      on_step(next, inbox.take(next));
+      result.steps = ++next;
+    }
+    for (const auto& e : children.poll()) {
+      if (e.code == 0 || e.code == 10 || e.code == 11) continue;
+      result.end = FleetResult::End::vehicle_failed;
+      result.why = "vehicle " + e.describe() + " before the end of the run";
+      result.vehicle_exits.push_back(e.describe());
+      return;
+    }
+    if (settings.progress) show_progress(next - 1, last, plan);
+  }
+}
+
 }  // namespace
 
 FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings, const std::atomic<bool>& stop,
@@ -65,9 +105,14 @@ FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings,
   fleet::StepObserver observer(plan.step);
 
   Children children;
+  // Real time: run time 0 is two seconds from now, on the wall clock every process reads.
+  const auto epoch = std::chrono::system_clock::now() + std::chrono::seconds{2};
+  const auto epoch_ns =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(epoch.time_since_epoch()).count();
   for (std::size_t i = 0; settings.spawn && i < plan.vehicles.size(); ++i) {
     std::vector<std::string> argv{settings.self_exe, "vehicle", "--index=" + std::to_string(i),
-                                  "--wait-bound=" + std::to_string(settings.step_bound.count())};
+                                  "--wait-bound=" + std::to_string(settings.step_bound.count()),
+                                  "--epoch-ns=" + std::to_string(epoch_ns)};
     argv.insert(argv.end(), settings.vehicle_args.begin(), settings.vehicle_args.end());
     if (auto error = children.spawn(plan.vehicles[i].setup.id, argv)) {
       result.end = FleetResult::End::setup_error;
@@ -78,11 +123,13 @@ FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings,
   }
 
   std::vector<transport::Incoming> in;
+  const bool lockstep = plan.clock == scenario::ClockMode::lockstep;
+  if (!lockstep) run_realtime_observer(plan, settings, stop, t, children, epoch, on_step, result);
   auto last_progress = Clock::now();
   auto awaited_since = Clock::now();
   fleet::Step awaited = master.awaited();
   Time now{0};
-  while (!(master.finished() && observer.released_through() >= last - 1)) {
+  while (lockstep && !(master.finished() && observer.released_through() >= last - 1)) {
     if (stop.load()) {
       result.end = FleetResult::End::interrupted;
       result.why = "interrupted";

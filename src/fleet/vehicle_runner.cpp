@@ -1,5 +1,6 @@
 #include "row/fleet/vehicle_runner.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 namespace row::fleet {
@@ -118,13 +119,59 @@ VehicleExit LockstepVehicle::run(const std::atomic<bool>& stop, std::string& why
     transport_.publish(StepReport{self, static_cast<std::uint64_t>(k + 1), written_}, now);
   }
 
+  const VehicleExit end = outcome();
+  if (end == VehicleExit::merge_not_completed) why = std::string("ended in stage ") + to_string(vehicle_.strategy()->stage());
+  return end;
+}
+
+VehicleExit LockstepVehicle::outcome() const {
   if (const auto* s = vehicle_.strategy()) {
     if (s->stage() == Stage::completed) return VehicleExit::ok;
     if (s->stage() == Stage::aborted) return VehicleExit::merge_aborted;
-    why = std::string("ended in stage ") + to_string(s->stage());
     return VehicleExit::merge_not_completed;
   }
   return VehicleExit::ok;
+}
+
+VehicleExit LockstepVehicle::run_realtime(const std::atomic<bool>& stop, const RunClock& clock, std::string& why) {
+  const Step last = plan_.until / plan_.step;
+  Step k = std::max<Step>(0, clock.now() / plan_.step);  // a late starter joins at the current step
+  publish(vehicle_.state(), step_time(k, plan_.step));
+  for (; k < last; ++k) {
+    const Time now = step_time(k, plan_.step);
+    clock.sleep_until(now);
+    if (stop.load()) return VehicleExit::interrupted;
+    latest_tick_ = ClockTick{static_cast<std::uint64_t>(k), now, 0};  // the time validation judges stamps by
+    scratch_.clear();
+    transport_.drain(now, scratch_);
+    for (auto& item : scratch_) {
+      if (auto* event = std::get_if<transport::PeerEvent>(&item)) {
+        if (!event->alive) {
+          if (auto it = perceived_.find(event->peer); it != perceived_.end()) it->second.lost = true;
+        }
+      } else if (const Message& m = std::get<Message>(item);
+                 sender_of(m) != plan_.vehicles[index_].setup.id && written_in_step(m, plan_.step)) {
+        inbox_.add(m);
+      }
+    }
+    std::vector<Message> inbox;
+    for (auto& m : inbox_.take(k)) {  // everything that has arrived, whatever step it was written in
+      if (const auto* s = std::get_if<VehicleState>(&m)) {
+        auto& p = perceived_[s->id];
+        if (s->stamp >= p.state.stamp) p.state = *s;
+        p.lost = false;
+      } else {
+        inbox.push_back(std::move(m));
+      }
+    }
+    std::vector<Message> outbox;
+    vehicle_.step(now, plan_.step, perceived_, inbox, outbox);
+    for (const auto& m : outbox) publish(m, now);
+    publish(vehicle_.state(), now);
+  }
+  const VehicleExit end = outcome();
+  if (end == VehicleExit::merge_not_completed) why = std::string("ended in stage ") + to_string(vehicle_.strategy()->stage());
+  return end;
 }
 
 }  // namespace row::fleet

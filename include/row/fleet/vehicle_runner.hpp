@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include "row/core/vehicle.hpp"
@@ -32,6 +33,13 @@ struct RunnerOptions {
   std::chrono::milliseconds wait_bound{10000};  ///< longest wait for a tick or for a step's samples (wall clock)
 };
 
+/// The wall clock a real-time run steps by, injected so the runner reads no clock itself: `now` gives the run's
+/// time (0 at the run's start, the same epoch in every process), `sleep_until` blocks until that run time.
+struct RunClock {
+  std::function<Time()> now;
+  std::function<void(Time)> sleep_until;
+};
+
 class LockstepVehicle {
  public:
   /// @param index this vehicle's position in plan.vehicles.
@@ -43,10 +51,15 @@ class LockstepVehicle {
   /// @param why receives a one-line explanation when the result is not ok.
   VehicleExit run(const std::atomic<bool>& stop, std::string& why);
 
+  /// @brief Real time: steps at every multiple of the plan's step on `clock`, on whatever has arrived by then (no
+  /// clock master, no waiting for peers). Messages are stamped with the step's time, as in lockstep.
+  VehicleExit run_realtime(const std::atomic<bool>& stop, const RunClock& clock, std::string& why);
+
   const Vehicle& vehicle() const noexcept { return vehicle_; }
 
  private:
   bool pump(const std::atomic<bool>& stop);  // waits for and files incoming samples; false on stop
+  VehicleExit outcome() const;
   void publish(const Message& m, Time now);
 
   const scenario::Plan& plan_;
