@@ -28,6 +28,7 @@ add_subdirectory(src/sim)
 add_subdirectory(src/transport)
 add_subdirectory(src/scenario)
 add_subdirectory(src/fleet)
+add_subdirectory(src/trace)
 add_subdirectory(agents)
 
 if(BUILD_TESTING)

@@ -1,7 +1,7 @@
 # The `row` command: one binary, one source file per subcommand.
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-add_executable(row main.cpp cmd_areas.cpp cmd_simulate.cpp cmd_scenario.cpp cmd_vehicle.cpp cmd_fleet.cpp
+add_executable(row main.cpp cmd_areas.cpp cmd_simulate.cpp cmd_scenario.cpp cmd_vehicle.cpp cmd_fleet.cpp cmd_trace.cpp
   plan_options.cpp fleet_run.cpp children.cpp signals.cpp)
-target_link_libraries(row PRIVATE row::fleet row::sim row::transport CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(row PRIVATE row::fleet row::sim row::transport row::trace CLI11::CLI11 nlohmann_json::nlohmann_json)
 row_set_warnings(row)

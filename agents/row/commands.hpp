@@ -14,5 +14,6 @@ void add_simulate(CLI::App& app, Context& context);
 void add_vehicle(CLI::App& app, Context& context);
 void add_fleet(CLI::App& app, Context& context);
 void add_scenario(CLI::App& app, Context& context);
+void add_trace(CLI::App& app, Context& context);
 
 }  // namespace row::cli

@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   row::cli::add_scenario(app, context);
   row::cli::add_vehicle(app, context);
   row::cli::add_fleet(app, context);
+  row::cli::add_trace(app, context);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

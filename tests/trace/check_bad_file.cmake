@@ -1,0 +1,21 @@
+# cmake -DROW=... -DTRACE=... -DCASE=missing|garbage|truncated -DDIR=... -P check_bad_file.cmake:
+# `row trace summary` on a file that is not a trace exits 2 and names the byte offset.
+set(bad ${DIR}/bad_${CASE}.trace)
+file(REMOVE ${bad})
+if(CASE STREQUAL "garbage")
+  file(WRITE ${bad} "this is not a trace, just text\n")
+elseif(CASE STREQUAL "truncated")
+  # All but the last byte: the cut falls inside the last record.
+  execute_process(COMMAND head -c -1 ${TRACE} OUTPUT_FILE ${bad} RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "cannot cut ${TRACE}")
+  endif()
+endif()
+execute_process(COMMAND ${ROW} trace summary ${bad} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 2)
+  message(FATAL_ERROR "expected exit code 2, got ${rc}: ${out}${err}")
+endif()
+if(NOT err MATCHES "byte [0-9]+: ")
+  message(FATAL_ERROR "stderr names no offset: ${err}")
+endif()
+message(STATUS "${err}")
