@@ -11,6 +11,7 @@
 #include "fleet_run.hpp"
 #include "plan_options.hpp"
 #include "row/core/strategy.hpp"
+#include "row/trace/trace.hpp"
 #include "signals.hpp"
 
 namespace row::cli {
@@ -69,6 +70,56 @@ void print_summary(const scenario::Plan& plan, const FleetResult& r, const fleet
   }
 }
 
+std::optional<trace::TraceWriter> open_recorder(const std::string& path, const scenario::Plan& plan) {
+  auto opened = trace::TraceWriter::open(path);
+  if (auto* error = std::get_if<std::string>(&opened)) {
+    std::fprintf(stderr, "row fleet: %s\n", error->c_str());
+    return std::nullopt;
+  }
+  auto writer = std::get<trace::TraceWriter>(std::move(opened));
+  trace::TraceHeader h;
+  h.scenario = plan.name;
+  h.seed = plan.seed;
+  h.vendor = plan.vendor;
+  h.step = plan.step;
+  h.until = plan.until;
+  h.params = plan.params;
+  for (const auto& v : plan.vehicles) h.vehicles.push_back(trace::to_trace_vehicle(v.setup));
+  if (auto error = writer.write_header(h)) {
+    std::fprintf(stderr, "row fleet: trace: %s\n", error->c_str());
+    return std::nullopt;
+  }
+  return writer;
+}
+
+std::vector<trace::TraceEvent> events_of(const Referee& referee, const FleetResult& r) {
+  std::vector<trace::TraceEvent> events;
+  for (const auto& v : referee.violations()) {
+    events.push_back({v.at, "violation", v.vehicle, v.against, std::string(to_string(v.kind)) + ": " + v.detail});
+  }
+  for (const auto& c : referee.collisions()) {
+    std::string detail = "no right-of-way violation preceded it";
+    if (c.first_violation) {
+      detail = "first to break the right-of-way: " + c.first_violation->vehicle + " (" +
+               to_string(c.first_violation->kind) + ")";
+    }
+    events.push_back({c.collision.at, "collision", c.collision.rear, c.collision.front, detail});
+  }
+  if (r.end != FleetResult::End::completed) events.push_back({Time{}, "run_ended_early", "", "", r.why});
+  for (const auto& line : r.vehicle_exits) events.push_back({Time{}, "vehicle_exit", "", "", line});
+  return events;
+}
+
+void print_trace_line(const std::string& path) {
+  const auto read = trace::read_trace(path);
+  if (const auto* t = std::get_if<trace::Trace>(&read)) {
+    std::printf("Trace: %s (%zu entries, digest %s)\n", path.c_str(), t->entries.size(),
+                trace::digest_hex(trace::trace_digest(*t)).c_str());
+  } else {
+    std::printf("Trace: %s is unreadable: %s\n", path.c_str(), to_string(std::get<trace::TraceError>(read)).c_str());
+  }
+}
+
 }  // namespace
 
 void add_fleet(CLI::App& app, Context& context) {
@@ -77,6 +128,7 @@ void add_fleet(CLI::App& app, Context& context) {
     bool quiet = false;
     bool no_spawn = false;
     std::string vendor_config;
+    std::string trace;
     double startup_s = 20.0;
     double step_s = 10.0;
   };
@@ -87,6 +139,7 @@ void add_fleet(CLI::App& app, Context& context) {
   cmd->add_flag("--no-spawn", o->no_spawn,
                 "start no vehicle processes: they are started elsewhere (containers, other hosts) with `row vehicle`");
   cmd->add_option("--vendor-config", o->vendor_config, "a vendor XML file for the fleet's own participant");
+  cmd->add_option("--trace", o->trace, "where to record the run (default: row-<scenario>-seed<seed>-<vendor>.trace)");
   cmd->add_option("--startup-bound", o->startup_s, "every vehicle must join within this, wall s")->capture_default_str();
   cmd->add_option("--step-bound", o->step_s, "every vehicle must report a step within this, wall s")
       ->capture_default_str();
@@ -124,7 +177,13 @@ void add_fleet(CLI::App& app, Context& context) {
 
     Referee referee(plan->params);
     fleet::RunTally tally;
+    const std::string trace_path = !o->trace.empty() ? o->trace
+                                                     : "row-" + plan->name + "-seed" + std::to_string(plan->seed) +
+                                                           "-" + plan->vendor + ".trace";
+    auto recorder = open_recorder(trace_path, *plan);
+    if (!recorder) return;
     const FleetResult r = run_fleet(*plan, settings, stop, [&](fleet::Step k, const std::vector<Message>& messages) {
+      for (const auto& m : messages) recorder->write(k, m);
       std::vector<VehicleState> states;
       for (const auto& m : messages) {
         if (const auto* s = std::get_if<VehicleState>(&m)) {
@@ -138,6 +197,9 @@ void add_fleet(CLI::App& app, Context& context) {
     });
     if (!scratch.empty()) std::filesystem::remove_all(scratch);
     print_summary(*plan, r, tally, referee);
+    recorder->write_events(events_of(referee, r));
+    if (auto error = recorder->close()) std::fprintf(stderr, "row fleet: trace: %s\n", error->c_str());
+    print_trace_line(trace_path);
     switch (r.end) {
       case FleetResult::End::completed: context.exit_code = referee.collisions().empty() ? 0 : 1; break;
       case FleetResult::End::interrupted: context.exit_code = 4; break;

@@ -167,13 +167,10 @@ FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings,
                    std::to_string(bound.count()) + " ms from " + join(master.missing());
       break;
     }
-    for (const auto& e : children.poll()) {
-      if (e.code == 0 && master.finished()) continue;
-      if (!master.finished() || e.code != 0) {
-        result.end = FleetResult::End::vehicle_failed;
-        result.why = "vehicle " + e.describe() + " before the end of the run";
-        result.vehicle_exits.push_back(e.describe());
-      }
+    for (const auto& e : children.poll()) {  // a vehicle leaves only after the closing tick: any exit now is early
+      result.end = FleetResult::End::vehicle_failed;
+      result.why = "vehicle " + e.describe() + " before the end of the run";
+      result.vehicle_exits.push_back(e.describe());
     }
     if (result.end != FleetResult::End::completed) break;
     if (settings.progress && Clock::now() - last_progress > std::chrono::milliseconds{250}) {
@@ -182,6 +179,9 @@ FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings,
     }
   }
   if (settings.progress) show_progress(observer.released_through(), last, plan);
+  if (lockstep && result.end == FleetResult::End::completed) {
+    t.publish(ClockTick{static_cast<std::uint64_t>(last), fleet::step_time(last, plan.step), 0}, now);  // closing
+  }
 
   // Let the vehicles finish by themselves after a complete run; end them otherwise. Every child is reaped.
   auto exits = result.end == FleetResult::End::completed ? children.wait_all(std::chrono::milliseconds{10000})

@@ -118,6 +118,12 @@ VehicleExit LockstepVehicle::run(const std::atomic<bool>& stop, std::string& why
     written_previous = written_;
     transport_.publish(StepReport{self, static_cast<std::uint64_t>(k + 1), written_}, now);
   }
+  // Stay until the master's closing tick (step == last): it comes once the fleet holds every sample of the run,
+  // and until then our writers' histories must exist for retransmission. A missing closing tick is no error.
+  deadline = Clock::now() + options_.wait_bound;
+  while (!(latest_tick_ && static_cast<Step>(latest_tick_->step) >= last) && Clock::now() < deadline) {
+    if (!pump(stop)) return VehicleExit::interrupted;
+  }
 
   const VehicleExit end = outcome();
   if (end == VehicleExit::merge_not_completed) why = std::string("ended in stage ") + to_string(vehicle_.strategy()->stage());

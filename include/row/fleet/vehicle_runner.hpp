@@ -46,7 +46,8 @@ class LockstepVehicle {
   LockstepVehicle(const scenario::Plan& plan, std::size_t index, transport::Transport& transport,
                   RunnerOptions options = {});
 
-  /// @brief Joins, then steps at every tick until the plan's last step or a failure.
+  /// @brief Joins, then steps at every tick until the plan's last step or a failure, then waits (bounded) for the
+  /// master's closing tick, ClockTick{step = last}.
   /// @param stop set by a signal handler: the run ends with `interrupted` at the next wait.
   /// @param why receives a one-line explanation when the result is not ok.
   VehicleExit run(const std::atomic<bool>& stop, std::string& why);
