@@ -45,7 +45,7 @@ void add_simulate(CLI::App& app, Context& context) {
     s.flow_veh_h = o->flow;
     s.consent_probability = o->consent;
     s.time_cap = from_seconds(o->cap_s);
-    int completed = 0, collided = 0;
+    int completed = 0, collided = 0, violations = 0;
     double total_time = 0.0;
     std::cout << "seed        outcome     time_s  requests consented rejected timed_out returns vehicles\n";
     for (int i = 0; i < o->trials; ++i) {
@@ -59,13 +59,18 @@ void add_simulate(CLI::App& app, Context& context) {
                 << std::setprecision(1) << std::setw(8) << r.time_cost_s << std::setw(10) << r.stats.requests_sent
                 << std::setw(10) << r.stats.consented << std::setw(9) << r.stats.rejected << std::setw(10)
                 << r.stats.timed_out() << std::setw(8) << r.stats.returns << std::setw(9) << r.vehicles << '\n';
+      for (const auto& v : r.violations) {
+        std::cout << "  violation at " << to_seconds(v.at) << " s: " << v.vehicle << " " << to_string(v.kind) << " of "
+                  << v.against << " (" << v.detail << ")\n";
+      }
+      violations += static_cast<int>(r.violations.size());
       for (const auto& c : r.collisions) {
         std::cout << "  collision at " << to_seconds(c.at) << " s: " << c.rear << " hit " << c.front << '\n';
       }
     }
     std::cout << "strategy " << o->strategy << ", flow " << o->flow << " veh/h, " << o->responder << " responders (p "
               << std::defaultfloat << std::setprecision(3) << o->consent << std::fixed << std::setprecision(1) << "): " << completed << "/" << o->trials << " completed, mean time "
-              << std::setprecision(1) << total_time / o->trials << " s, " << collided << " collisions\n";
+              << std::setprecision(1) << total_time / o->trials << " s, " << collided << " collisions, " << violations << " right-of-way violations\n";
     context.exit_code = collided > 0 ? 1 : 0;
   });
 }

@@ -6,6 +6,12 @@
 #include "row/core/areas.hpp"
 
 namespace row::detail {
+namespace {
+
+// How close to f2's forbidden area the ego may come during its move before it stops slowing down.
+constexpr double kRearMargin_m = 5.0;
+
+}  // namespace
 
 double MergingBase::adjust(const StrategyInput& in) const {
   return adjustment_acceleration(*in.ego, setup_.origin_lane, setup_.target_lane, *in.perceived, refused_,
@@ -126,6 +132,13 @@ void MergingBase::act(const StrategyInput& in, const Neighbours& n, StrategyOutp
       begin_return(in, n, StatusReason::f2_accelerated, 1.0, out);  // 6.2.1 iii
       return;
     }
+  }
+  // Never brake into f2's forbidden area: slowing down in front of f2 lengthens F(f2,ego) (Eq 6) while the gap
+  // stays. Close to its boundary, keep at least f2's speed.
+  if (n.f2) {
+    const double d = gap_behind(ego, n.f2->state, p);
+    const double f = forbidden_f2(ego.speed_mps, n.f2->state.speed_mps, p).value_or(0.0);
+    if (d < f + kRearMargin_m) a = std::max({a, 0.0, 0.8 * (n.f2->state.speed_mps - ego.speed_mps)});
   }
   a = std::min({a, follow_limit(ego, n.l1, p), follow_limit(ego, n.l2, p)});
   out.accel_mps2 = a;

@@ -24,14 +24,15 @@ class NewStrategy final : public MergingBase {
 
   bool start_or_negotiate(const StrategyInput& in, const Neighbours& n, StrategyOutput& out) override {
     const Params& p = setup_.params;
-    GapScene scene = gap_scene(*in.ego, n, p);
-    if (direct_merging_gap(scene, p).accepted()) {
+    const GapScene scene = gap_scene(*in.ego, n, p);
+    const GapScene later = at_lane_speed(scene);
+    if (direct_merging_gap(scene, p).accepted() && direct_merging_gap(later, p).accepted()) {
       start_move(in, StatusReason::direct_gap, 0, out);
       return true;
     }
     // A follower that refused us has no negotiable area for us any more: only Eq 2 can let us in in front of it.
     if (n.f2 && refused_.count(n.f2->state.id) == 0 && stream_fresh(*n.f2, in.now, p) &&
-        negotiated_merging_gap(scene, p).accepted()) {
+        negotiated_merging_gap(scene, p).accepted() && usable_at_lane_speed(later)) {
       MergeRequest r;
       r.request_id = ++next_request_;
       r.from = setup_.self;
@@ -80,9 +81,11 @@ class NewStrategy final : public MergingBase {
         const bool consent = *s.end() == SessionEnd::consented;
         ++(consent ? stats_.consented : stats_.acquiesced);
         // The area is ours, but the forbidden areas still bind: recheck Eq 3 rows 1-3 at this instant.
-        const GapVerdict gap = same_f2 ? negotiated_merging_gap(gap_scene(*in.ego, n, p), p) : GapVerdict{};
+        const GapScene scene = gap_scene(*in.ego, n, p);
+        const GapVerdict gap = same_f2 ? negotiated_merging_gap(scene, p) : GapVerdict{};
         const bool usable = same_f2 && !gap.failed(GapCondition::f2_forbidden) &&
-                            !gap.failed(GapCondition::l1_forbidden) && !gap.failed(GapCondition::l2_forbidden);
+                            !gap.failed(GapCondition::l1_forbidden) && !gap.failed(GapCondition::l2_forbidden) &&
+                            usable_at_lane_speed(at_lane_speed(scene));
         if (usable) {
           start_move(in, consent ? StatusReason::consented : StatusReason::acquiesced, s.request().request_id, out);
         } else {
@@ -110,6 +113,14 @@ class NewStrategy final : public MergingBase {
   }
 
  private:
+  // Eq 3's rows 1-3 (the areas; the acceleration row is judged on the current scene) once the ego has matched the
+  // lane's speed: it must not end up in a forbidden area by slowing down.
+  bool usable_at_lane_speed(const GapScene& later) const {
+    const GapVerdict v = negotiated_merging_gap(later, setup_.params);
+    return !v.failed(GapCondition::invalid_speed) && !v.failed(GapCondition::f2_forbidden) &&
+           !v.failed(GapCondition::l1_forbidden) && !v.failed(GapCondition::l2_forbidden);
+  }
+
   std::optional<RequesterSession> session_;
   RequestId next_request_ = 0;
 };
@@ -131,7 +142,10 @@ class RssStrategy final : public MergingBase {
   }
 
   bool start_or_negotiate(const StrategyInput& in, const Neighbours& n, StrategyOutput& out) override {
-    if (!rss_gap(gap_scene(*in.ego, n, setup_.params), setup_.params).accepted()) return false;
+    const GapScene scene = gap_scene(*in.ego, n, setup_.params);
+    if (!rss_gap(scene, setup_.params).accepted() || !rss_gap(at_lane_speed(scene), setup_.params).accepted()) {
+      return false;
+    }
     start_move(in, StatusReason::rss_gap, 0, out);
     return true;
   }

@@ -110,12 +110,34 @@ void Referee::judge_lane_change(Time now, const VehicleState& mover, const std::
   }
 }
 
+void Referee::judge_move_in_progress(Time now, const VehicleState& mover, const std::vector<VehicleState>& states) {
+  // The mover is the nonowner of f2's forbidden area for the whole move: inside it, the mover is responsible
+  // unless f2 closed in by accelerating (judged as f2's violation below).
+  const Params& p = params_;
+  const VehicleState* f2 = nullptr;
+  for (const auto& o : states) {
+    if (o.id == mover.id || !occupies_lane(o, mover.target_lane) || o.position_m > mover.position_m) continue;
+    if (!f2 || o.position_m > f2->position_m) f2 = &o;
+  }
+  if (!f2) return;
+  const bool f2_closing = f2->accel_mps2 > p.accel_tolerance_mps2 && f2->speed_mps > mover.speed_mps;
+  const double d = gap_behind(mover, *f2, p);
+  const double f = forbidden_f2(mover.speed_mps, f2->speed_mps, p).value_or(0.0);
+  if (d < f && !f2_closing) {
+    add({now, mover.id, f2->id, ViolationKind::entered_forbidden_area, metres("F(f2,ego) during the move, Eq 6", d, f)});
+  }
+}
+
 void Referee::judge(Time now, const std::vector<VehicleState>& states) {
   const Params& p = params_;
   for (const auto& v : states) {
     const auto prev = previous_.find(v.id);
     const bool move_started = v.target_lane != v.lane && (prev == previous_.end() || prev->second.target_lane == prev->second.lane);
-    if (move_started) judge_lane_change(now, v, states);
+    if (move_started) {
+      judge_lane_change(now, v, states);
+    } else if (v.target_lane != v.lane) {
+      judge_move_in_progress(now, v, states);
+    }
   }
   // Followers: closing into a leader's forbidden area while accelerating; accelerating into a granted area.
   for (const auto& x : states) {

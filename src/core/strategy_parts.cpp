@@ -16,7 +16,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kPosition = 0.25;  // 1/s
 constexpr double kSpeed = 0.8;      // 1/s
 // A gap is usable when the ego's front can stand anywhere in a window at least this long.
-constexpr double kWindowMargin = 1.0;  // m
+constexpr double kWindowMargin = 3.0;  // m
 
 double clamp_speed(double v, const Params& p) { return std::clamp(v, 0.0, p.v_max_mps); }
 
@@ -38,6 +38,16 @@ double front_requirement(double v_ego, double v_l, bool rss, const Params& p) {
 }
 
 }  // namespace
+
+GapScene at_lane_speed(const GapScene& scene) noexcept {
+  GapScene s = scene;
+  if (s.l2) {
+    s.v_ego_mps = s.l2->speed_mps;
+  } else if (s.f2) {
+    s.v_ego_mps = s.f2->speed_mps;
+  }
+  return s;
+}
 
 double follow_limit(const VehicleState& ego, const Perceived* leader, const Params& p) noexcept {
   if (leader == nullptr) return kInf;

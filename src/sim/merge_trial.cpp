@@ -38,12 +38,17 @@ MergeTrialResult run_merge_trial(const MergeTrialSetup& s, std::uint64_t seed) {
   MergeTrialResult r;
   r.vehicles = world.vehicles().size();
   const Vehicle& ego = *world.vehicles().front();
+  Referee referee(s.params);
+  world.on_message = [&](const Message& m, Time) { referee.observe(m); };
   while (world.now() < s.time_cap) {
     world.step();
     ++r.steps;
-    r.collisions = find_collisions(world.states(), world.now(), s.params);
+    const auto states = world.states();
+    referee.judge(world.now(), states);
+    r.collisions = find_collisions(states, world.now(), s.params);
     if (!r.collisions.empty() || ego.strategy()->finished()) break;
   }
+  r.violations = referee.violations();
   r.stats = ego.strategy()->stats();
   r.final_stage = ego.strategy()->stage();
   r.completed = r.final_stage == Stage::completed;

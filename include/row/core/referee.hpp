@@ -6,7 +6,7 @@
 ///
 /// Violations it knows (docs/referee.md):
 /// - entered_forbidden_area: a lateral move started with d(ego, f2) < F(f2, ego) (Eq 6) or d(ego, l2) < F(l2, ego)
-///   (Eq 5) in the target lane;
+///   (Eq 5) in the target lane, or the mover is inside F(f2, ego) later in its move without f2 having closed in;
 /// - entered_negotiable_area: a lateral move started with F(f2,ego) <= d(ego, f2) < F+N (Eq 7) without f2's consent
 ///   or acquiescence (a started status naming a request to that f2 that f2 did not reject: consent may be read from
 ///   f2's motion, Section 3.5.2);
@@ -73,6 +73,7 @@ class Referee {
 
  private:
   void judge_lane_change(Time now, const VehicleState& mover, const std::vector<VehicleState>& states);
+  void judge_move_in_progress(Time now, const VehicleState& mover, const std::vector<VehicleState>& states);
   void add(Violation v);
 
   Params params_;

@@ -109,6 +109,11 @@ std::unique_ptr<LaneChangeStrategy> make_strategy(const StrategySetup& setup);
 double adjustment_acceleration(const VehicleState& ego, LaneIndex origin, LaneIndex target, const Perception& perceived,
                                const std::set<VehicleId>& refused, bool rss, const Params& p);
 
+/// @brief The scene as it will be once the ego has matched the target lane's speed (l2's, else f2's), the gaps
+/// unchanged. The ego slowing down in front of f2 lengthens F(f2, ego) (Eq 6), so both strategies use a gap only
+/// when their rule holds at the current speed and at this one.
+GapScene at_lane_speed(const GapScene& scene) noexcept;
+
 /// @return the acceleration that keeps the ego out of l1's forbidden area, or +inf when no braking is needed.
 double follow_limit(const VehicleState& ego, const Perceived* leader, const Params& p) noexcept;
 

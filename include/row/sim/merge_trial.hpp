@@ -29,6 +29,7 @@ struct MergeTrialResult {
   MergeStats stats;
   Stage final_stage = Stage::longitudinal_adjustment;
   std::vector<Collision> collisions;
+  std::vector<Violation> violations;  ///< right-of-way violations the referee saw
   std::uint64_t steps = 0;
   std::size_t vehicles = 0;
 };

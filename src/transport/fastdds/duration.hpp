@@ -2,9 +2,10 @@
 /// @file
 /// @brief Project durations (std::chrono) as Fast DDS durations.
 
+#include <fastdds/rtps/common/Time_t.h>
+
 #include <chrono>
 #include <cstdint>
-#include <fastdds/rtps/common/Time_t.h>
 
 namespace row::transport::fastdds {
 

@@ -13,6 +13,7 @@
 #include <string>
 #include <utility>
 
+#include "duration.hpp"
 #include "guarded_type.hpp"
 #include "participant_setup.hpp"
 #include "reader_listener.hpp"
@@ -29,11 +30,14 @@ namespace {
 
 /// The largest domain id whose RTPS ports (7400 + 250 * id + offsets) still fit in 16 bits.
 constexpr int max_domain_id = 232;
+/// How long a closing backend waits for its reliable samples to be acknowledged, at most (a peer that died and is
+/// not yet removed never acknowledges).
+constexpr int linger_ms = 500;
 /// Caps max_instances so that max_instances * depth stays far inside the int32 Fast DDS uses.
 constexpr std::int32_t max_instances_limit = 1 << 20;
 
 /// @return every Topic, in enum order.
-constexpr std::array<Topic, topic_count> all_topics{Topic::vehicle_state, Topic::merge_intent,  Topic::merge_request,
+constexpr std::array<Topic, topic_count> all_topics{Topic::vehicle_state,  Topic::merge_intent, Topic::merge_request,
                                                     Topic::merge_response, Topic::merge_status, Topic::clock_tick,
                                                     Topic::step_report};
 
@@ -55,9 +59,8 @@ dds::TypeSupport type_support(Topic topic) {
 std::optional<Error> check_arguments(const BackendConfig& config, const IncomingQueue* queue) {
   if (queue == nullptr) return Error{Status::invalid_argument, "fastdds: no incoming queue"};
   if (config.domain_id < 0 || config.domain_id > max_domain_id) {
-    return Error{Status::invalid_argument,
-                 "fastdds: domain_id " + std::to_string(config.domain_id) + " is outside 0.." +
-                     std::to_string(max_domain_id)};
+    return Error{Status::invalid_argument, "fastdds: domain_id " + std::to_string(config.domain_id) +
+                                               " is outside 0.." + std::to_string(max_domain_id)};
   }
   if (config.max_instances <= 0 || config.max_instances > max_instances_limit) {
     return Error{Status::invalid_argument,
@@ -87,9 +90,14 @@ class FastddsBackend final : public Backend {
  public:
   explicit FastddsBackend(std::shared_ptr<IncomingQueue> queue) : queue_(std::move(queue)) {}
 
-  /// Deletes every entity (which stops every listener callback), then the participant; the listeners go last.
+  /// Gives the reliable writers up to linger_ms to have their last samples acknowledged (Fast DDS drops what is
+  /// unacknowledged when a writer is deleted, such as the last report of a process that exits), then deletes every
+  /// entity (which stops every listener callback) and the participant; the listeners go last.
   ~FastddsBackend() override {
     if (participant_ == nullptr) return;
+    if (publisher_ != nullptr) {
+      (void)publisher_->wait_for_acknowledgments(to_duration(std::chrono::milliseconds{linger_ms}));
+    }
     (void)participant_->delete_contained_entities();
     (void)dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
   }
@@ -100,7 +108,11 @@ class FastddsBackend final : public Backend {
   /// @return nothing on success, else why it failed (the destructor then deletes what was made).
   std::optional<Error> open(const BackendConfig& config, const dds::DomainParticipantQos& participant_qos);
 
+  /// @brief Converts `message` and writes it with its topic's writer. Thread-safe (Fast DDS writers are).
+  /// @return ok; invalid_argument for a key string longer than max_key_length (or a valueless variant); otherwise
+  ///         to_status() of DataWriter::write (for example unavailable when the instance limit is reached).
   Status write(const Message& message) override {
+    if (message.valueless_by_exception()) return Status::invalid_argument;
     dds::DataWriter* writer = writers_[message.index()];
     if (writer == nullptr) return Status::not_supported;
     if (!key_fits(message)) return Status::invalid_argument;
@@ -151,22 +163,27 @@ std::optional<Error> FastddsBackend::open_topic(Topic topic, const BackendConfig
   dds::TypeSupport type = type_support(topic);
   const std::string type_name = type.get_type_name();
   if (const ReturnCode rc = participant_->register_type(type); rc != ReturnCode::RETCODE_OK) {
-    return Error{Status::vendor_error, "fastdds: could not register type " + type_name + " (" +
-                                           to_string(to_status(rc)) + ")"};
+    return Error{Status::vendor_error,
+                 "fastdds: could not register type " + type_name + " (" + to_string(to_status(rc)) + ")"};
   }
   dds::Topic* dds_topic = participant_->create_topic(name, type_name, dds::TOPIC_QOS_DEFAULT);
   if (dds_topic == nullptr) return Error{Status::vendor_error, "fastdds: could not create topic " + name};
 
   const std::size_t index = static_cast<std::size_t>(topic);
-  writers_[index] = publisher_->create_datawriter(dds_topic, writer_qos(topic, config), nullptr,
-                                                  dds::StatusMask::none());
+  writers_[index] =
+      publisher_->create_datawriter(dds_topic, writer_qos(topic, config), nullptr, dds::StatusMask::none());
   if (writers_[index] == nullptr) return Error{Status::vendor_error, "fastdds: could not create the writer of " + name};
   if (!with_reader) return std::nullopt;
 
   listeners_[index] = std::make_unique<ReaderListener>(topic, participant_->guid().guidPrefix, queue_);
-  dds::DataReader* reader = subscriber_->create_datareader(dds_topic, reader_qos(topic, config), listeners_[index].get(),
-                                                           listeners_[index]->status_mask());
+  dds::DataReader* reader = subscriber_->create_datareader(dds_topic, reader_qos(topic, config),
+                                                           listeners_[index].get(), listeners_[index]->status_mask());
   if (reader == nullptr) return Error{Status::vendor_error, "fastdds: could not create the reader of " + name};
+  if (topic != Topic::vehicle_state) return std::nullopt;
+  // The watch reader: same listener, deadline misses only (topic_qos.hpp says why it is a reader of its own).
+  dds::DataReader* watch = subscriber_->create_datareader(dds_topic, watch_reader_qos(config), listeners_[index].get(),
+                                                          ReaderListener::watch_status_mask());
+  if (watch == nullptr) return Error{Status::vendor_error, "fastdds: could not create the watch reader of " + name};
   return std::nullopt;
 }
 

@@ -1,14 +1,13 @@
 #include "participant_setup.hpp"
 
+#include <fastrtps/utils/IPLocator.h>
+
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
-#include <fastrtps/utils/IPLocator.h>
 #include <optional>
 #include <string>
-
-#include "duration.hpp"
 
 namespace row::transport::fastdds {
 namespace dds = eprosima::fastdds::dds;
@@ -72,10 +71,6 @@ std::variant<dds::DomainParticipantQos, Error> participant_qos(const BackendConf
   for (auto& peer : wire.builtin.initialPeersList) {
     if (peer.port == 0 && eprosima::fastrtps::rtps::IPLocator::isMulticast(peer)) peer.port = *port;
   }
-  // Peer loss rests on the participant lease (see the header): it follows liveliness_lease, whatever the XML says.
-  auto& discovery = wire.builtin.discovery_config;
-  discovery.leaseDuration = to_duration(config.liveliness_lease);
-  discovery.leaseDuration_announcementperiod = to_duration(config.liveliness_lease / announcements_per_lease);
   return loaded;
 }
 

@@ -15,24 +15,15 @@ extern const char* const default_profile_xml;
 /// The participant profile the backend takes from the loaded XML, in the shipped file and in a user's file alike.
 inline constexpr const char* participant_profile_name = "row_participant";
 
-/// How many participant announcements (SPDP) the backend sends per liveliness lease.
-inline constexpr int announcements_per_lease = 4;
-
 /// @brief Loads the participant profile: from the compiled-in loopback configuration when
 /// `config.vendor_config_file` is empty (loaded into Fast DDS's process-wide profile registry once), otherwise from
-/// that file. Sets the participant name to `config.participant_name`, gives a multicast initial peer without a port
-/// the domain's discovery multicast port (Fast DDS 2.9.1 would give it unicast ports), and sets the participant
-/// lease to
-/// `config.liveliness_lease` with an announcement every lease / announcements_per_lease.
+/// that file. Then sets the participant name to `config.participant_name` and gives a multicast initial peer
+/// without a port the domain's discovery multicast port (Fast DDS 2.9.1 would give it the unicast ports of the
+/// first participant ids, where nobody listens).
 ///
-/// Why the participant lease: Fast DDS 2.9.1 cannot tell one dead AUTOMATIC writer from the living ones. Its
-/// LivelinessManager asserts every AUTOMATIC writer it tracks whenever any one of them is heard from (a sample or
-/// a liveliness message of any participant; fixed upstream in Fast DDS 2.14.1, eProsima/Fast-DDS pull request 4501), so with
-/// one other peer still publishing a killed peer is never reported by writer liveliness. The participant lease is
-/// tracked per remote participant: when it expires, Fast DDS removes the participant and unmatches its writers,
-/// and the reader listener reports their vehicles lost.
 /// @return the participant QoS, or an Error: invalid_argument when the user's file does not load or defines no
-///         profile "row_participant", or when the domain's ports would pass 65535 (Fast DDS would exit()); vendor_error when the compiled-in profile does not load (a broken build).
+///         profile "row_participant", or when the domain's ports would pass 65535 (Fast DDS would exit());
+///         vendor_error when the compiled-in profile does not load (a broken build).
 /// Allocates; thread-safe (the registry is locked by Fast DDS; a concurrent first load may log a harmless
 /// "Error adding profile" line).
 std::variant<eprosima::fastdds::dds::DomainParticipantQos, Error> participant_qos(const BackendConfig& config);

@@ -5,7 +5,8 @@
 ///
 /// Fast DDS 2.9 marks an instance NOT_ALIVE_NO_WRITERS when its writer loses liveliness or leaves, but it queues
 /// no sample for that change, so the listener never sees an invalid sample then. The tracker therefore remembers
-/// which writers wrote each instance and reports the instance lost when the last of them is gone.
+/// which writers wrote each instance and reports the instance lost when the last of them is gone, or when the
+/// instance itself went silent (a missed deadline) or was disposed.
 
 #include <array>
 #include <cstdint>
@@ -29,7 +30,8 @@ class PeerTracker {
   ///         before delivering the sample.
   bool on_sample(const HandleKey& instance, const HandleKey& writer, const VehicleId& id);
 
-  /// @brief The reader saw the instance disposed or unregistered (an invalid sample with a not-alive state).
+  /// @brief The instance went silent (a missed deadline) or was disposed or unregistered (an invalid sample with a
+  /// not-alive state). Its writers are forgotten: the next sample makes it alive again.
   /// @return the instance's vehicle id when it was alive until now (report PeerEvent{id, false}), else nothing.
   std::optional<VehicleId> on_instance_not_alive(const HandleKey& instance);
 

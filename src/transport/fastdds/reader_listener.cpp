@@ -29,9 +29,11 @@ ReaderListener::ReaderListener(Topic topic, const eprosima::fastrtps::rtps::Guid
 
 dds::StatusMask ReaderListener::status_mask() const {
   if (topic_ != Topic::vehicle_state) return dds::StatusMask::data_available();
-  return dds::StatusMask::data_available() << dds::StatusMask::liveliness_changed()
-                                           << dds::StatusMask::subscription_matched();
+  return dds::StatusMask::data_available()
+         << dds::StatusMask::liveliness_changed() << dds::StatusMask::subscription_matched();
 }
+
+dds::StatusMask ReaderListener::watch_status_mask() { return dds::StatusMask::requested_deadline_missed(); }
 
 bool ReaderListener::from_self(const dds::InstanceHandle_t& publication) const {
   return eprosima::fastrtps::rtps::iHandle2GUID(publication).guidPrefix == own_;
@@ -54,9 +56,7 @@ void ReaderListener::drain_vehicle_state(dds::DataReader& reader) {
     if (from_self(info.publication_handle)) continue;
     const HandleKey instance = key_of(info.instance_handle);
     if (!info.valid_data) {
-      if (info.instance_state != dds::ALIVE_INSTANCE_STATE) {
-        if (auto lost = peers_.on_instance_not_alive(instance)) queue_->push(PeerEvent{std::move(*lost), false});
-      }
+      if (info.instance_state != dds::ALIVE_INSTANCE_STATE) instance_lost(info.instance_handle);
       continue;
     }
     VehicleState state = from_wire(sample);
@@ -81,6 +81,10 @@ void ReaderListener::on_data_available(dds::DataReader* reader) {
   }
 }
 
+void ReaderListener::instance_lost(const dds::InstanceHandle_t& instance) {
+  if (auto lost = peers_.on_instance_not_alive(key_of(instance))) queue_->push(PeerEvent{std::move(*lost), false});
+}
+
 void ReaderListener::writer_lost(const dds::InstanceHandle_t& writer) {
   std::lock_guard<std::mutex> lock(mutex_);
   for (VehicleId& id : peers_.on_writer_lost(key_of(writer))) queue_->push(PeerEvent{std::move(id), false});
@@ -90,9 +94,15 @@ void ReaderListener::on_liveliness_changed(dds::DataReader* /*reader*/, const dd
   if (topic_ == Topic::vehicle_state && status.not_alive_count_change > 0) writer_lost(status.last_publication_handle);
 }
 
-void ReaderListener::on_subscription_matched(dds::DataReader* /*reader*/,
-                                             const dds::SubscriptionMatchedStatus& info) {
+void ReaderListener::on_subscription_matched(dds::DataReader* /*reader*/, const dds::SubscriptionMatchedStatus& info) {
   if (topic_ == Topic::vehicle_state && info.current_count_change < 0) writer_lost(info.last_publication_handle);
+}
+
+void ReaderListener::on_requested_deadline_missed(dds::DataReader* /*reader*/,
+                                                  const dds::RequestedDeadlineMissedStatus& status) {
+  if (topic_ != Topic::vehicle_state) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  instance_lost(status.last_instance_handle);
 }
 
 }  // namespace row::transport::fastdds

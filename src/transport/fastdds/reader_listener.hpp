@@ -1,7 +1,8 @@
 #pragma once
 /// @file
-/// @brief The listener of one topic's reader: takes every sample, converts it and pushes it into the queue; on the
-/// vehicle_state reader it also turns instance and writer liveliness changes into PeerEvents.
+/// @brief The listener of one topic's reader: takes every sample, converts it and pushes it into the queue. On
+/// vehicle_state it also turns into PeerEvents what shows a peer's state stream stopping: a missed deadline on the
+/// watch reader, a writer that left or lost its liveliness, a disposed or unregistered instance.
 
 #include <fastdds/dds/core/status/StatusMask.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
@@ -25,17 +26,22 @@ class ReaderListener final : public eprosima::fastdds::dds::DataReaderListener {
 
   /// Takes every available sample (valid ones are pushed; on vehicle_state, dispose/unregister become losses).
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override;
-  /// vehicle_state: a writer that lost its liveliness loses every vehicle it alone wrote. (The backend's readers
-  /// request no lease, so Fast DDS 2.9.1 reports no such loss to them; kept for profiles that do.)
+  /// vehicle_state: a writer that lost its liveliness loses every vehicle it alone wrote (in Fast DDS 2.9.1 only
+  /// when no other writer is heard, see topic_qos.hpp).
   void on_liveliness_changed(eprosima::fastdds::dds::DataReader* reader,
                              const eprosima::fastdds::dds::LivelinessChangedStatus& status) override;
-  /// vehicle_state: a writer that left (deleted, or its participant's lease expired) loses its vehicles: this is
-  /// how the backend detects a killed peer.
+  /// vehicle_state: a writer that left (its backend closed, or its participant's lease expired) loses its vehicles.
   void on_subscription_matched(eprosima::fastdds::dds::DataReader* reader,
                                const eprosima::fastdds::dds::SubscriptionMatchedStatus& info) override;
+  /// vehicle_state watch reader: no state of that vehicle for a whole lease. This is how the backend finds a peer
+  /// that was killed or froze; the next state reports it alive again.
+  void on_requested_deadline_missed(eprosima::fastdds::dds::DataReader* reader,
+                                    const eprosima::fastdds::dds::RequestedDeadlineMissedStatus& status) override;
 
   /// @return the status mask the reader should be created with for this listener's topic.
   eprosima::fastdds::dds::StatusMask status_mask() const;
+  /// @return the status mask of the vehicle_state watch reader, which this listener serves too.
+  static eprosima::fastdds::dds::StatusMask watch_status_mask();
 
  private:
   /// Takes and delivers every sample of a topic whose wire type is `Wire`.
@@ -47,12 +53,14 @@ class ReaderListener final : public eprosima::fastdds::dds::DataReaderListener {
   bool from_self(const eprosima::fastdds::dds::InstanceHandle_t& publication) const;
   /// Reports every vehicle that `writer` alone kept alive as lost.
   void writer_lost(const eprosima::fastdds::dds::InstanceHandle_t& writer);
+  /// Reports the vehicle of `instance` lost if it was alive (the caller holds mutex_).
+  void instance_lost(const eprosima::fastdds::dds::InstanceHandle_t& instance);
 
   Topic topic_;
   eprosima::fastrtps::rtps::GuidPrefix_t own_;
   std::shared_ptr<IncomingQueue> queue_;
-  std::mutex mutex_;    // serialises the callbacks (taken before the queue's own lock, never the other way round)
-  PeerTracker peers_;   // vehicle_state only
+  std::mutex mutex_;   // serialises the callbacks (taken before the queue's own lock, never the other way round)
+  PeerTracker peers_;  // vehicle_state only
 };
 
 }  // namespace row::transport::fastdds
