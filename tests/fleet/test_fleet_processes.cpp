@@ -119,6 +119,18 @@ TEST(FleetProcesses, TheDefaultSceneOfTwentyOneProcessesMerges) {
   EXPECT_NE(out.find("Collisions: none"), std::string::npos) << out;
 }
 
+// A shorter run, for the vendors whose steps are slower with 22 participants (Fast DDS, mixed): every step of
+// 21 vehicle processes completes, and nothing collides.
+TEST(FleetProcesses, TwentyOneProcessesRunOneHundredSteps) {
+  Fleet fleet({"--vendor=" + g_options.vendor, "--until=10"});
+  ASSERT_GT(fleet.pid(), 0);
+  const int code = fleet.wait(seconds{150});
+  const std::string out = fleet.output();
+  EXPECT_EQ(code, 0) << out;
+  EXPECT_NE(out.find("Run: completed after 100 steps"), std::string::npos) << out;
+  EXPECT_NE(out.find("Collisions: none"), std::string::npos) << out;
+}
+
 TEST(FleetProcesses, AKilledVehicleIsReportedAndEverythingIsEnded) {
   Fleet fleet({"--vendor=" + g_options.vendor, "--until=600"});
   ASSERT_GT(fleet.pid(), 0);
