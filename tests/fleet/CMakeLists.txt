@@ -10,7 +10,8 @@ function(row_add_fleet_test vendor domain)
   add_test(NAME fleet_processes.${vendor}
            COMMAND ${PROJECT_SOURCE_DIR}/scripts/netns-run $<TARGET_FILE:test_fleet_processes>
                    --row=$<TARGET_FILE:row> --vendor=${vendor} --domain=${domain} ${ARGN})
-  set_tests_properties(fleet_processes.${vendor} PROPERTIES LABELS "transport;fleet;${vendor}" TIMEOUT 400)
+  set_tests_properties(fleet_processes.${vendor} PROPERTIES LABELS "transport;fleet;${vendor}" TIMEOUT 400
+                       RESOURCE_LOCK dds)
 endfunction()
 if(ROW_WITH_CYCLONEDDS)
   row_add_fleet_test(cyclonedds 71 --gtest_filter=-*OneHundredSteps*)
@@ -25,7 +26,8 @@ if(ROW_WITH_CYCLONEDDS)
   add_test(NAME fleet_no_spawn.cyclonedds
            COMMAND ${PROJECT_SOURCE_DIR}/scripts/netns-run ${CMAKE_CURRENT_SOURCE_DIR}/no_spawn.sh $<TARGET_FILE:row>
                    ${PROJECT_SOURCE_DIR}/docker/scenario.textproto 74)
-  set_tests_properties(fleet_no_spawn.cyclonedds PROPERTIES LABELS "transport;fleet;cyclonedds" TIMEOUT 120)
+  set_tests_properties(fleet_no_spawn.cyclonedds PROPERTIES LABELS "transport;fleet;cyclonedds" TIMEOUT 120
+                       RESOURCE_LOCK dds)
 endif()
 set(_same_vendors "")
 if(ROW_WITH_CYCLONEDDS)
@@ -42,5 +44,5 @@ if(_same_vendors)
            COMMAND ${PROJECT_SOURCE_DIR}/scripts/netns-run ${CMAKE_CURRENT_SOURCE_DIR}/same_trace.sh $<TARGET_FILE:row> 75
                    ${_same_vendors})
   set_tests_properties(fleet_same_trace PROPERTIES LABELS "transport;fleet" TIMEOUT 600
-                       PASS_REGULAR_EXPRESSION "same trace digest")
+                       PASS_REGULAR_EXPRESSION "same trace digest" RESOURCE_LOCK dds)
 endif()

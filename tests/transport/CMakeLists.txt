@@ -14,7 +14,8 @@ function(row_add_conformance name vendor domain)
   add_test(NAME transport_conformance.${name}
            COMMAND ${_netns} $<TARGET_FILE:test_transport_conformance> --vendor=${vendor} --domain=${domain}
                    --probe=$<TARGET_FILE:transport_probe> ${ARGN})
-  set_tests_properties(transport_conformance.${name} PROPERTIES LABELS "transport;${vendor}" TIMEOUT 240)
+  set_tests_properties(transport_conformance.${name} PROPERTIES LABELS "transport;${vendor}" TIMEOUT 240
+                       RESOURCE_LOCK dds)
 endfunction()
 row_add_conformance(inproc inproc 61)
 if(ROW_WITH_CYCLONEDDS)
