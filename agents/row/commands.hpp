@@ -15,5 +15,7 @@ void add_vehicle(CLI::App& app, Context& context);
 void add_fleet(CLI::App& app, Context& context);
 void add_scenario(CLI::App& app, Context& context);
 void add_trace(CLI::App& app, Context& context);
+void add_security(CLI::App& app, Context& context);
+void add_experiment(CLI::App& app, Context& context);
 
 }  // namespace row::cli

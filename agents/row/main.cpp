@@ -11,6 +11,8 @@ int main(int argc, char** argv) {
   row::cli::add_vehicle(app, context);
   row::cli::add_fleet(app, context);
   row::cli::add_trace(app, context);
+  row::cli::add_security(app, context);
+  row::cli::add_experiment(app, context);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,6 +1,8 @@
 #include "plan_options.hpp"
 
+#include <filesystem>
 #include <iostream>
+#include <set>
 
 namespace row::cli {
 
@@ -17,6 +19,8 @@ void PlanOptions::add_to(CLI::App& cmd, bool scenario_positional) {
   cmd.add_option("--flow", flow, "traffic flow, veh/h, of every traffic block")->check(CLI::Range(10.0, 5000.0));
   cmd.add_option("--until", until, "run length, simulated s")->check(CLI::Range(0.1, 86400.0));
   cmd.add_option("--domain", domain, "DDS domain id (overrides the scenario)")->check(CLI::Range(0, 232));
+  cmd.add_option("--secure", secure, "DDS Security (authentication, access control, encryption) with the files of "
+                                     "`row security init DIR`; single-vendor fleets only (docs/security.md)");
 }
 
 scenario::Overrides PlanOptions::overrides() const {
@@ -38,6 +42,7 @@ std::vector<std::string> PlanOptions::as_args() const {
   if (flow) a.push_back("--flow=" + std::to_string(*flow));
   if (until) a.push_back("--until=" + std::to_string(*until));
   if (domain) a.push_back("--domain=" + std::to_string(*domain));
+  if (secure) a.push_back("--secure=" + *secure);
   return a;
 }
 
@@ -50,7 +55,38 @@ std::optional<scenario::Plan> PlanOptions::load(const char* command) const {
   }
   auto plan = std::get<scenario::Plan>(std::move(loaded));
   if (domain) plan.domain_id = *domain;
+  if (auto problem = secure ? secure_plan_problem(plan) : std::nullopt) {
+    std::cerr << command << ": " << *problem << '\n';
+    return std::nullopt;
+  }
   return plan;
+}
+
+void use_security(const std::string& dir, const std::string& identity, transport::BackendConfig& config) {
+  const std::filesystem::path d{dir};
+  auto& s = config.security;
+  s.identity_ca = (d / "ca_cert.pem").string();
+  s.permissions_ca = (d / "ca_cert.pem").string();
+  s.governance = (d / "governance.p7s").string();
+  s.identity_certificate = (d / identity / "cert.pem").string();
+  s.private_key = (d / identity / "key.pem").string();
+  s.permissions = (d / identity / "permissions.p7s").string();
+  config.partition = identity;
+}
+
+std::optional<std::string> secure_plan_problem(const scenario::Plan& plan) {
+  std::set<std::string> vendors{plan.vendor == "mixed" ? std::string{"cyclonedds"} : plan.vendor};
+  if (plan.vendor == "mixed") vendors.insert("fastdds");
+  for (const auto& v : plan.vehicles) vendors.insert(v.vendor);
+  if (vendors.count("inproc") > 0) return std::string{"--secure needs a DDS vendor (cyclonedds or fastdds), not inproc"};
+  if (vendors.size() > 1) {
+    return std::string{
+        "--secure with a fleet that mixes vendors (cyclonedds and fastdds) is not supported: the DDS Security "
+        "handshake fails whenever the Fast DDS side starts it (upstream: eclipse-cyclonedds/cyclonedds#701 and "
+        "#1547, eProsima/Fast-DDS#3259). Run a secure fleet on one vendor: --vendor cyclonedds or --vendor fastdds "
+        "(docs/security.md)"};
+  }
+  return std::nullopt;
 }
 
 }  // namespace row::cli

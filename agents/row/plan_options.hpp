@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "row/scenario/scenario.hpp"
+#include "row/transport/backend.hpp"
 
 namespace row::cli {
 
@@ -18,13 +19,24 @@ struct PlanOptions {
   std::optional<double> flow;
   std::optional<double> until;
   std::optional<int> domain;
+  std::optional<std::string> secure;  ///< --secure DIR: DDS Security with the files of `row security init DIR`
 
   void add_to(CLI::App& cmd, bool scenario_positional);
   scenario::Overrides overrides() const;
   /// The flags that reproduce these options, for a child process.
   std::vector<std::string> as_args() const;
-  /// Loads the plan; prints the problems to stderr. @return the plan, or nullopt.
+  /// Loads the plan; prints the problems to stderr (with --secure, also a plan that mixes vendors: the secure
+  /// handshake fails upstream, docs/security.md). @return the plan, or nullopt.
   std::optional<scenario::Plan> load(const char* command) const;
 };
+
+/// @brief DDS Security for the participant of `identity` (a vehicle id, or "fleet"): the files of
+/// `row security init DIR` (DIR/ca_cert.pem, DIR/governance.p7s, DIR/<identity>/{cert,key}.pem, permissions.p7s),
+/// and its writers in the partition named after it, the only one its permissions allow.
+void use_security(const std::string& dir, const std::string& identity, transport::BackendConfig& config);
+
+/// @return why `plan` cannot run with DDS Security, or nullopt: in-process vendor, or vendors mixed (a Fast DDS
+///         participant that starts the handshake with a Cyclone DDS one fails: cyclonedds #701, #1547, Fast-DDS #3259).
+std::optional<std::string> secure_plan_problem(const scenario::Plan& plan);
 
 }  // namespace row::cli

@@ -4,17 +4,25 @@
 
 namespace row::transport {
 
-void IncomingQueue::push(Incoming item) {
+void IncomingQueue::push(Incoming item) { push(std::move(item), std::nullopt); }
+
+void IncomingQueue::push(Incoming item, std::optional<std::string> partition) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    items_.push_back(std::move(item));
+    items_.push_back(Received{std::move(item), std::move(partition)});
   }
   ready_.notify_all();
 }
 
 void IncomingQueue::take(std::vector<Incoming>& out) {
   std::lock_guard<std::mutex> lock(mutex_);
-  for (auto& item : items_) out.push_back(std::move(item));
+  for (auto& received : items_) out.push_back(std::move(received.item));
+  items_.clear();
+}
+
+void IncomingQueue::take(std::vector<Received>& out) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (auto& received : items_) out.push_back(std::move(received));
   items_.clear();
 }
 

@@ -35,9 +35,15 @@ Status Transport::publish(const Message& message, Time now) {
 void Transport::drain(Time now, std::vector<Incoming>& out) {
   scratch_.clear();
   queue_->take(scratch_);
-  for (auto& item : scratch_) {
+  for (auto& [item, partition] : scratch_) {
     if (auto* message = std::get_if<Message>(&item)) {
-      if (auto refusal = validate(*message, now, limits_)) {
+      std::optional<Refusal> refusal = validate(*message, now, limits_);
+      // A vehicle publishes in the partition of its own id (with security, the only one its permissions allow):
+      // a sample in another vehicle's name is refused here. A clock tick has no vehicle sender.
+      if (!refusal && partition && topic_of(*message) != Topic::clock_tick && sender_of(*message) != *partition) {
+        refusal = Refusal::wrong_partition;
+      }
+      if (refusal) {
         ++stats_.refused[static_cast<std::size_t>(*refusal)];
         continue;
       }

@@ -21,7 +21,11 @@ Check check_lane(LaneIndex lane, const ValidationLimits& l) {
   return (lane >= 0 && lane < l.lane_count) ? Check{} : Refusal::unknown_lane;
 }
 
+// Nothing is stamped before the run's epoch (time 0): traces refuse such times, so the seam does too.
+Check check_epoch(Time t) { return t < Time{} ? Check{Refusal::stamp_too_old} : Check{}; }
+
 Check check_stamp(Time stamp, Time now, const ValidationLimits& l) {
+  if (check_epoch(stamp)) return Refusal::stamp_too_old;
   if (stamp > now + l.max_future) return Refusal::stamp_in_future;
   if (stamp < now - l.max_age) return Refusal::stamp_too_old;
   return {};
@@ -49,8 +53,8 @@ Check check(const VehicleState& m, Time now, const ValidationLimits& l) {
 
 // An intent's `since` may lie long in the past (the signal stays on), never in the future.
 Check check(const MergeIntent& m, Time now, const ValidationLimits& l) {
-  return first({check_id(m.vehicle, l), check_lane(m.from_lane, l), check_lane(m.to_lane, l),
-                m.since > now + l.max_future ? Check{Refusal::stamp_in_future} : Check{}});
+  return first({check_id(m.vehicle, l), check_lane(m.from_lane, l), check_lane(m.to_lane, l), check_epoch(m.since),
+                m.since > now + l.max_future ? Check{Refusal::stamp_in_future} : Check{}, check_epoch(m.stamp)});
 }
 
 Check check(const MergeRequest& m, Time now, const ValidationLimits& l) {
@@ -68,8 +72,8 @@ Check check(const MergeResponse& m, Time now, const ValidationLimits& l) {
 }
 
 Check check(const MergeStatus& m, Time now, const ValidationLimits& l) {
-  const bool phase_known = static_cast<std::uint8_t>(m.phase) <= static_cast<std::uint8_t>(MergePhase::aborted);
-  const bool reason_known = static_cast<std::uint8_t>(m.reason) <= static_cast<std::uint8_t>(StatusReason::lane_reached);
+  const bool phase_known = static_cast<std::uint8_t>(m.phase) <= static_cast<std::uint8_t>(last_merge_phase);
+  const bool reason_known = static_cast<std::uint8_t>(m.reason) <= static_cast<std::uint8_t>(last_status_reason);
   return first({check_version(m.version), check_id(m.vehicle, l),
                 phase_known && reason_known ? Check{} : Refusal::unknown_enum, check_stamp(m.stamp, now, l)});
 }
@@ -93,6 +97,7 @@ const char* to_string(Refusal r) noexcept {
     case Refusal::stamp_in_future: return "stamp_in_future";
     case Refusal::stamp_too_old: return "stamp_too_old";
     case Refusal::self_addressed: return "self_addressed";
+    case Refusal::wrong_partition: return "wrong_partition";
   }
   return "unknown";
 }

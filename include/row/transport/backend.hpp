@@ -13,6 +13,7 @@
 #include <deque>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -31,13 +32,25 @@ struct PeerEvent {
 /// What a backend hands up: a decoded sample (not yet validated) or a peer event.
 using Incoming = std::variant<Message, PeerEvent>;
 
+/// An item as a backend received it, with the DDS partition its writer published in.
+struct Received {
+  Incoming item;
+  /// std::nullopt: the backend does not publish in partitions (BackendConfig::partition empty), nothing to check.
+  /// Otherwise the writer's one partition name, or "" when it offered none or several (never a vehicle id).
+  std::optional<std::string> partition;
+};
+
 /// The queue between the vendor's listener threads and the vehicle's step. Thread-safe.
 class IncomingQueue {
  public:
   /// Appends one item and wakes a waiting reader. Allocates.
   void push(Incoming item);
+  /// Appends one item received from a writer of `partition` (see Received::partition). Allocates.
+  void push(Incoming item, std::optional<std::string> partition);
   /// Moves every queued item to the end of `out`, in arrival order. Never blocks on an empty queue.
   void take(std::vector<Incoming>& out);
+  /// The same, with each item's partition.
+  void take(std::vector<Received>& out);
   /// Blocks until the queue is not empty or `timeout` has passed (wall clock, for process loops only).
   /// @return true when something is queued.
   bool wait_for(std::chrono::nanoseconds timeout);
@@ -47,7 +60,7 @@ class IncomingQueue {
  private:
   std::mutex mutex_;
   std::condition_variable ready_;
-  std::deque<Incoming> items_;
+  std::deque<Received> items_;
   bool interrupted_ = false;
 };
 
@@ -61,6 +74,23 @@ struct TopicQos {
 /// @return the project's QoS for a topic: state keep-last 1 best-effort... see the definition.
 TopicQos qos_of(Topic t) noexcept;
 
+/// DDS Security with the OMG builtin plugins: authentication (builtin.PKI-DH), access control
+/// (builtin.Access-Permissions) and encryption (builtin.AES-GCM-GMAC). Paths of the files `row security init`
+/// writes (docs/security.md). All empty: security off; otherwise every one must be set.
+struct SecurityFiles {
+  std::string identity_ca;           ///< the identity CA's certificate (PEM)
+  std::string identity_certificate;  ///< this participant's certificate, signed by identity_ca (PEM)
+  std::string private_key;           ///< its private key (PEM, not encrypted)
+  std::string permissions_ca;        ///< the CA that signed the governance and the permissions (PEM)
+  std::string governance;            ///< the domain's governance document, signed (S/MIME)
+  std::string permissions;           ///< this participant's permissions, signed (S/MIME)
+  /// @return true when any file is named (the backend then checks that all are).
+  bool enabled() const noexcept {
+    return !identity_ca.empty() || !identity_certificate.empty() || !private_key.empty() ||
+           !permissions_ca.empty() || !governance.empty() || !permissions.empty();
+  }
+};
+
 struct BackendConfig {
   int domain_id = 0;                   ///< DDS domain; tests use one of their own each.
   std::string participant_name;        ///< Usually the vehicle id; shown in vendor diagnostics.
@@ -70,6 +100,12 @@ struct BackendConfig {
   /// (PeerEvent{alive=false}) within about this time.
   std::chrono::milliseconds liveliness_lease{1000};
   std::int32_t max_instances = 512;    ///< Resource limit per keyed topic (vehicles). Fast DDS defaults to 10.
+  /// The DDS partition every writer of this backend publishes in; empty: the default partition (and no check).
+  /// When set (a vehicle's own id), readers subscribe with the partition "*" and each received sample carries its
+  /// writer's partition (Received::partition), so that Transport::drain refuses a sample whose sender is not that
+  /// partition (Refusal::wrong_partition). With security on, the permissions let a vehicle publish only there.
+  std::string partition;
+  SecurityFiles security;  ///< DDS Security; all empty: off.
 };
 
 class Backend {

@@ -49,7 +49,8 @@ class Transport {
   Status publish(const Message& message, Time now);
 
   /// @brief Appends to `out` every valid message and peer event received since the last call, in arrival order.
-  /// Refused samples are counted by reason and dropped. Never blocks. Allocates.
+  /// Refused samples are counted by reason and dropped; so is a sample whose sender (sender_of) is not the DDS
+  /// partition it arrived in, when the backend uses partitions (Refusal::wrong_partition). Never blocks. Allocates.
   void drain(Time now, std::vector<Incoming>& out);
 
   /// Blocks until something was received or `timeout` passed (wall clock; for process loops).
@@ -65,7 +66,7 @@ class Transport {
   std::shared_ptr<IncomingQueue> queue_;
   ValidationLimits limits_;
   TransportStats stats_;
-  std::vector<Incoming> scratch_;
+  std::vector<Received> scratch_;
 };
 
 }  // namespace row::transport

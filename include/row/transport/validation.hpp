@@ -24,8 +24,9 @@ enum class Refusal : std::uint8_t {
   stamp_in_future,   ///< A time stamp further ahead of the receiver's time than max_future.
   stamp_too_old,     ///< A time stamp further behind the receiver's time than max_age.
   self_addressed,    ///< A request or response whose sender and addressee are the same vehicle.
+  wrong_partition,   ///< A sample whose sender is not the DDS partition it was published in (BackendConfig::partition).
 };
-inline constexpr std::size_t refusal_count = 9;
+inline constexpr std::size_t refusal_count = 10;
 
 /// @return a short name, e.g. "out_of_range".
 const char* to_string(Refusal r) noexcept;

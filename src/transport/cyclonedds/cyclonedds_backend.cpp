@@ -143,7 +143,7 @@ class CycloneBackend final : public Backend {
     if (!reader_qos) {
       return allocation_error("reader QoS");
     }
-    listeners_[i] = std::make_unique<ReaderListener>(t, queue_);
+    listeners_[i] = std::make_unique<ReaderListener>(t, queue_, !config.partition.empty());
     dds_listener_t* listener = listeners_[i]->make_dds_listener();
     if (listener == nullptr) {
       return allocation_error("listener");

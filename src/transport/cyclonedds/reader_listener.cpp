@@ -22,10 +22,48 @@ bool instance_gone(const dds_sample_info_t& info) noexcept {
          info.instance_state == DDS_NOT_ALIVE_DISPOSED_INSTANCE_STATE;
 }
 
+/// @return the writer's one partition name, or "" when it offers none or several (or is unknown).
+std::string only_partition(dds_entity_t reader, dds_instance_handle_t writer) {
+  std::string name;
+  dds_builtintopic_endpoint_t* endpoint = dds_get_matched_publication_data(reader, writer);
+  if (endpoint == nullptr) {
+    return name;
+  }
+  uint32_t n = 0;
+  char** names = nullptr;
+  if (endpoint->qos != nullptr && dds_qget_partition(endpoint->qos, &n, &names)) {
+    if (n == 1 && names[0] != nullptr) {
+      name = names[0];
+    }
+    for (uint32_t i = 0; i < n; ++i) {
+      dds_free(names[i]);
+    }
+    dds_free(names);
+  }
+  dds_builtintopic_free_endpoint(endpoint);
+  return name;
+}
+
 }  // namespace
 
-ReaderListener::ReaderListener(Topic topic, std::shared_ptr<IncomingQueue> queue) noexcept
-    : topic_{topic}, queue_{std::move(queue)} {}
+ReaderListener::ReaderListener(Topic topic, std::shared_ptr<IncomingQueue> queue, bool partitioned) noexcept
+    : topic_{topic}, queue_{std::move(queue)}, partitioned_{partitioned} {}
+
+std::optional<std::string> ReaderListener::partition_of(dds_entity_t reader, const dds_sample_info_t& info) {
+  if (!partitioned_) {
+    return std::nullopt;
+  }
+  const std::lock_guard<std::mutex> lock{partition_mutex_};
+  auto it = writer_partitions_.find(info.publication_handle);
+  if (it == writer_partitions_.end()) {
+    std::string name = only_partition(reader, info.publication_handle);
+    if (name.empty()) {
+      return name;  // not cached: a writer not (yet) known is looked up again next time
+    }
+    it = writer_partitions_.emplace(info.publication_handle, std::move(name)).first;
+  }
+  return it->second;
+}
 
 dds_listener_t* ReaderListener::make_dds_listener() noexcept {
   dds_listener_t* listener = dds_create_listener(this);
@@ -47,7 +85,7 @@ void ReaderListener::on_data_available(dds_entity_t reader) noexcept {
     const auto count = static_cast<std::size_t>(n);
     for (std::size_t i = 0; i < count; ++i) {
       try {
-        handle(samples[i], infos[i]);
+        handle(reader, samples[i], infos[i]);
       } catch (...) {
         // Out of memory while converting or queueing: drop this sample, never unwind into Cyclone's C code.
       }
@@ -59,22 +97,22 @@ void ReaderListener::on_data_available(dds_entity_t reader) noexcept {
   }
 }
 
-void ReaderListener::handle(const void* sample, const dds_sample_info_t& info) {
+void ReaderListener::handle(dds_entity_t reader, const void* sample, const dds_sample_info_t& info) {
   if (topic_ == Topic::vehicle_state) {
-    handle_vehicle_state(sample, info);
+    handle_vehicle_state(reader, sample, info);
   } else if (info.valid_data) {
-    queue_->push(message_from_sample(topic_, sample));
+    queue_->push(message_from_sample(topic_, sample), partition_of(reader, info));
   }
 }
 
-void ReaderListener::handle_vehicle_state(const void* sample, const dds_sample_info_t& info) {
+void ReaderListener::handle_vehicle_state(dds_entity_t reader, const void* sample, const dds_sample_info_t& info) {
   VehicleId id = vehicle_state_key(sample);
   const std::lock_guard<std::mutex> lock{mutex_};
   if (info.valid_data) {
     if (alive_peers_.insert(id).second) {
       queue_->push(PeerEvent{id, true});
     }
-    queue_->push(message_from_sample(topic_, sample));
+    queue_->push(message_from_sample(topic_, sample), partition_of(reader, info));
   }
   if (instance_gone(info) && alive_peers_.erase(id) > 0) {
     queue_->push(PeerEvent{std::move(id), false});

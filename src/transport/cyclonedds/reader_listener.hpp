@@ -9,12 +9,18 @@
 ///   PeerEvent{id, false} if the id was alive. NO_WRITERS comes when the peer's writer liveliness lease expires (a
 ///   killed or frozen process) and DISPOSED when it deletes its writer (a clean exit).
 /// So alive/lost events of one id alternate, starting with alive, as those of the inproc backend do.
+///
+/// With partitions in use (BackendConfig::partition), each message is pushed with the partition of its writer,
+/// looked up once per writer (dds_get_matched_publication_data) and cached by publication handle.
 
 #include <dds/dds.h>
 
+#include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <set>
+#include <string>
 
 #include "row/transport/backend.hpp"
 
@@ -24,7 +30,8 @@ namespace row::transport::cyclonedds {
 /// participant, which waits for running callbacks, before destroying these).
 class ReaderListener {
  public:
-  ReaderListener(Topic topic, std::shared_ptr<IncomingQueue> queue) noexcept;
+  /// @param partitioned whether to push each message with its writer's partition (Received::partition).
+  ReaderListener(Topic topic, std::shared_ptr<IncomingQueue> queue, bool partitioned = false) noexcept;
 
   /// @brief Takes every available sample of `reader` (loaned, no copies but the conversion) and pushes the messages
   /// and peer events. Called on Cyclone's delivery threads; never throws (an allocation failure drops the sample).
@@ -36,14 +43,20 @@ class ReaderListener {
 
  private:
   /// @brief Handles one taken sample.
-  void handle(const void* sample, const dds_sample_info_t& info);
+  void handle(dds_entity_t reader, const void* sample, const dds_sample_info_t& info);
   /// @brief Handles one vehicle_state sample: PeerEvents around the message.
-  void handle_vehicle_state(const void* sample, const dds_sample_info_t& info);
+  void handle_vehicle_state(dds_entity_t reader, const void* sample, const dds_sample_info_t& info);
+  /// @return the partition a sample's writer publishes in (its one name, or "" for none or several); std::nullopt
+  ///         when this listener does not use partitions.
+  std::optional<std::string> partition_of(dds_entity_t reader, const dds_sample_info_t& info);
 
   Topic topic_;
   std::shared_ptr<IncomingQueue> queue_;
   std::mutex mutex_;                // guards alive_peers_ (callbacks may run on more than one Cyclone thread)
   std::set<VehicleId> alive_peers_;  // vehicle ids announced alive and not lost since
+  bool partitioned_ = false;
+  std::mutex partition_mutex_;                                       // guards writer_partitions_
+  std::map<dds_instance_handle_t, std::string> writer_partitions_;  // publication handle -> its partition
 };
 
 }  // namespace row::transport::cyclonedds

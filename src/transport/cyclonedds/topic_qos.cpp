@@ -1,9 +1,35 @@
 #include "cyclonedds/topic_qos.hpp"
 
 #include <chrono>
+#include <string>
 
 namespace row::transport::cyclonedds {
 namespace {
+
+/// @brief Sets a "file:" URI property (a path the factory made absolute).
+void set_file_prop(dds_qos_t* qos, const char* name, const std::string& path) {
+  dds_qset_prop(qos, name, ("file:" + path).c_str());
+}
+
+/// @brief Sets the DDS Security properties of a participant: Cyclone's builtin plugins (libdds_security_auth, _ac,
+/// _crypto; Debian's build looks them up in /usr/lib/<arch>/libddsc0debian/) and the files.
+void set_security(dds_qos_t* qos, const SecurityFiles& files) {
+  dds_qset_prop(qos, "dds.sec.auth.library.path", "dds_security_auth");
+  dds_qset_prop(qos, "dds.sec.auth.library.init", "init_authentication");
+  dds_qset_prop(qos, "dds.sec.auth.library.finalize", "finalize_authentication");
+  dds_qset_prop(qos, "dds.sec.access.library.path", "dds_security_ac");
+  dds_qset_prop(qos, "dds.sec.access.library.init", "init_access_control");
+  dds_qset_prop(qos, "dds.sec.access.library.finalize", "finalize_access_control");
+  dds_qset_prop(qos, "dds.sec.crypto.library.path", "dds_security_crypto");
+  dds_qset_prop(qos, "dds.sec.crypto.library.init", "init_crypto");
+  dds_qset_prop(qos, "dds.sec.crypto.library.finalize", "finalize_crypto");
+  set_file_prop(qos, "dds.sec.auth.identity_ca", files.identity_ca);
+  set_file_prop(qos, "dds.sec.auth.identity_certificate", files.identity_certificate);
+  set_file_prop(qos, "dds.sec.auth.private_key", files.private_key);
+  set_file_prop(qos, "dds.sec.access.permissions_ca", files.permissions_ca);
+  set_file_prop(qos, "dds.sec.access.governance", files.governance);
+  set_file_prop(qos, "dds.sec.access.permissions", files.permissions);
+}
 
 /// How long a reliable write may block on a full writer history before it fails with a timeout.
 constexpr dds_duration_t reliable_max_blocking = DDS_MSECS(100);
@@ -40,6 +66,9 @@ QosPtr make_writer_qos(Topic t, const BackendConfig& config) {
     return qos;
   }
   dds_qset_ignorelocal(qos.get(), DDS_IGNORELOCAL_PARTICIPANT);
+  if (!config.partition.empty()) {
+    dds_qset_partition1(qos.get(), config.partition.c_str());
+  }
   if (t == Topic::vehicle_state) {
     const auto lease = std::chrono::duration_cast<std::chrono::nanoseconds>(config.liveliness_lease);
     dds_qset_liveliness(qos.get(), DDS_LIVELINESS_AUTOMATIC, static_cast<dds_duration_t>(lease.count()));
@@ -51,6 +80,9 @@ QosPtr make_reader_qos(Topic t, const BackendConfig& config) {
   QosPtr qos = make_common(t, config);
   if (qos) {
     dds_qset_ignorelocal(qos.get(), DDS_IGNORELOCAL_PARTICIPANT);
+    if (!config.partition.empty()) {
+      dds_qset_partition1(qos.get(), "*");  // every vehicle's partition; docs/security.md says why not a list
+    }
   }
   return qos;
 }
@@ -59,6 +91,9 @@ QosPtr make_participant_qos(const BackendConfig& config) {
   QosPtr qos{dds_create_qos()};
   if (qos && !config.participant_name.empty()) {
     dds_qset_userdata(qos.get(), config.participant_name.data(), config.participant_name.size());
+  }
+  if (qos && config.security.enabled()) {
+    set_security(qos.get(), config.security);
   }
   return qos;
 }

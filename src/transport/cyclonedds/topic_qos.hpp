@@ -10,6 +10,8 @@
 /// | BackendConfig::max_instances | RESOURCE_LIMITS max_instances (max_samples unlimited)                 |
 /// | liveliness_lease             | vehicle_state writers: LIVELINESS AUTOMATIC, lease                    |
 /// | (the inproc semantics)       | IGNORELOCAL PARTICIPANT: a backend does not hear its own samples      |
+/// | BackendConfig::partition     | writers: PARTITION {partition}; readers: PARTITION {"*"}              |
+/// | BackendConfig::security      | participant: the dds.sec.* properties, builtin plugins, file: URIs    |
 ///
 /// Readers request the default LIVELINESS (automatic, infinite lease), which every writer's offer satisfies: peers
 /// configured with different leases still match. Writers keep Cyclone's default autodispose on deletion, so a peer
@@ -42,7 +44,8 @@ QosPtr make_writer_qos(Topic t, const BackendConfig& config);
 ///         Allocates; thread-safe.
 QosPtr make_reader_qos(Topic t, const BackendConfig& config);
 
-/// @return the participant QoS: USER_DATA carries config.participant_name (shown by Cyclone's tools). Null only when
+/// @return the participant QoS: USER_DATA carries config.participant_name (shown by Cyclone's tools); with
+///         config.security, the DDS Security properties (authentication, access control, cryptography). Null only when
 ///         Cyclone cannot allocate. Allocates; thread-safe.
 QosPtr make_participant_qos(const BackendConfig& config);
 

@@ -43,6 +43,7 @@ add_library(row_transport_fastdds STATIC
   status_mapping.cpp
   topic_qos.cpp
   wire_conversion.cpp
+  writer_partitions.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_profile_xml.cpp)
 add_library(row::transport_fastdds ALIAS row_transport_fastdds)
 target_include_directories(row_transport_fastdds PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

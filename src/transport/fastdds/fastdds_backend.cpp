@@ -21,6 +21,7 @@
 #include "status_mapping.hpp"
 #include "topic_qos.hpp"
 #include "wire_conversion.hpp"
+#include "writer_partitions.hpp"
 
 namespace row::transport::fastdds {
 namespace dds = eprosima::fastdds::dds;
@@ -131,6 +132,7 @@ class FastddsBackend final : public Backend {
   std::optional<Error> open_topic(Topic topic, const BackendConfig& config, bool with_reader);
 
   std::shared_ptr<IncomingQueue> queue_;
+  WriterPartitions partitions_;  // the participant's listener: outlives the participant (see destructor)
   std::array<std::unique_ptr<ReaderListener>, topic_count> listeners_;  // outlive the readers (see destructor)
   dds::DomainParticipant* participant_ = nullptr;
   dds::Publisher* publisher_ = nullptr;
@@ -140,14 +142,25 @@ class FastddsBackend final : public Backend {
 
 std::optional<Error> FastddsBackend::open(const BackendConfig& config,
                                           const dds::DomainParticipantQos& participant_qos) {
+  // A partitioned backend learns the partition of each remote writer from the participant's discovery callback.
   participant_ = dds::DomainParticipantFactory::get_instance()->create_participant(
-      static_cast<dds::DomainId_t>(config.domain_id), participant_qos, nullptr, dds::StatusMask::none());
+      static_cast<dds::DomainId_t>(config.domain_id), participant_qos,
+      config.partition.empty() ? nullptr : &partitions_, dds::StatusMask::none());
   if (participant_ == nullptr) {
     return Error{Status::unavailable,
-                 "fastdds: could not create a participant on domain " + std::to_string(config.domain_id)};
+                 "fastdds: could not create a participant on domain " + std::to_string(config.domain_id) +
+                     (config.security.enabled() ? " (DDS Security refused the identity, permissions or governance)"
+                                                : "")};
   }
-  publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT, nullptr, dds::StatusMask::none());
-  subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT, nullptr, dds::StatusMask::none());
+  // Partitions: writers publish in the backend's own partition, readers read every partition ("*").
+  dds::PublisherQos publisher_qos = dds::PUBLISHER_QOS_DEFAULT;
+  dds::SubscriberQos subscriber_qos = dds::SUBSCRIBER_QOS_DEFAULT;
+  if (!config.partition.empty()) {
+    publisher_qos.partition().push_back(config.partition.c_str());
+    subscriber_qos.partition().push_back("*");
+  }
+  publisher_ = participant_->create_publisher(publisher_qos, nullptr, dds::StatusMask::none());
+  subscriber_ = participant_->create_subscriber(subscriber_qos, nullptr, dds::StatusMask::none());
   if (publisher_ == nullptr || subscriber_ == nullptr) {
     return Error{Status::vendor_error, "fastdds: could not create the publisher or the subscriber"};
   }
@@ -172,10 +185,17 @@ std::optional<Error> FastddsBackend::open_topic(Topic topic, const BackendConfig
   const std::size_t index = static_cast<std::size_t>(topic);
   writers_[index] =
       publisher_->create_datawriter(dds_topic, writer_qos(topic, config), nullptr, dds::StatusMask::none());
-  if (writers_[index] == nullptr) return Error{Status::vendor_error, "fastdds: could not create the writer of " + name};
+  if (writers_[index] == nullptr) {
+    // With DDS Security the usual reason is the permissions (publishing outside the granted partitions or topics).
+    return Error{config.security.enabled() ? Status::unavailable : Status::vendor_error,
+                 "fastdds: could not create the writer of " + name +
+                     (config.security.enabled() ? " in partition '" + config.partition + "' (not allowed by security?)"
+                                                : std::string{})};
+  }
   if (!with_reader) return std::nullopt;
 
-  listeners_[index] = std::make_unique<ReaderListener>(topic, participant_->guid().guidPrefix, queue_);
+  listeners_[index] = std::make_unique<ReaderListener>(topic, participant_->guid().guidPrefix, queue_,
+                                                       config.partition.empty() ? nullptr : &partitions_);
   dds::DataReader* reader = subscriber_->create_datareader(dds_topic, reader_qos(topic, config),
                                                            listeners_[index].get(), listeners_[index]->status_mask());
   if (reader == nullptr) return Error{Status::vendor_error, "fastdds: could not create the reader of " + name};

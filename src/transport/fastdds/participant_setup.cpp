@@ -42,6 +42,22 @@ std::variant<dds::DomainParticipantQos, Error> load_profile(const BackendConfig&
                                              "' defines no participant profile 'row_participant'"};
 }
 
+/// @brief Turns on the builtin DDS Security plugins with the given files (paths the factory made absolute).
+void set_security(dds::DomainParticipantQos& qos, const SecurityFiles& files) {
+  auto& p = qos.properties().properties();
+  // Fast DDS 2.9 wants "file://" and the path after it (so "file:///abs/path"); the factory made paths absolute.
+  auto file = [](const std::string& path) { return "file://" + path; };
+  p.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
+  p.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_ca", file(files.identity_ca));
+  p.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_certificate", file(files.identity_certificate));
+  p.emplace_back("dds.sec.auth.builtin.PKI-DH.private_key", file(files.private_key));
+  p.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
+  p.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions_ca", file(files.permissions_ca));
+  p.emplace_back("dds.sec.access.builtin.Access-Permissions.governance", file(files.governance));
+  p.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions", file(files.permissions));
+  p.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+}
+
 /// @return the domain's SPDP multicast port, or nothing when the ports of this domain (multicast, and unicast of
 ///         the first participant) pass 65535: Fast DDS would then end the process with exit().
 std::optional<std::uint32_t> multicast_port(const eprosima::fastrtps::rtps::PortParameters& p, int domain_id) {
@@ -71,6 +87,7 @@ std::variant<dds::DomainParticipantQos, Error> participant_qos(const BackendConf
   for (auto& peer : wire.builtin.initialPeersList) {
     if (peer.port == 0 && eprosima::fastrtps::rtps::IPLocator::isMulticast(peer)) peer.port = *port;
   }
+  if (config.security.enabled()) set_security(qos, config.security);
   return loaded;
 }
 

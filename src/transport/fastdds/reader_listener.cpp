@@ -24,8 +24,13 @@ HandleKey key_of(const dds::InstanceHandle_t& handle) {
 }  // namespace
 
 ReaderListener::ReaderListener(Topic topic, const eprosima::fastrtps::rtps::GuidPrefix_t& own,
-                               std::shared_ptr<IncomingQueue> queue)
-    : topic_(topic), own_(own), queue_(std::move(queue)) {}
+                               std::shared_ptr<IncomingQueue> queue, const WriterPartitions* partitions)
+    : topic_(topic), own_(own), queue_(std::move(queue)), partitions_(partitions) {}
+
+std::optional<std::string> ReaderListener::partition_of(const dds::InstanceHandle_t& publication) const {
+  if (partitions_ == nullptr) return std::nullopt;
+  return partitions_->of(key_of(publication));
+}
 
 dds::StatusMask ReaderListener::status_mask() const {
   if (topic_ != Topic::vehicle_state) return dds::StatusMask::data_available();
@@ -45,7 +50,7 @@ void ReaderListener::drain(dds::DataReader& reader) {
   dds::SampleInfo info;
   while (reader.take_next_sample(&sample, &info) == ReturnCode::RETCODE_OK) {
     if (!info.valid_data || from_self(info.publication_handle)) continue;
-    queue_->push(Message{from_wire(sample)});
+    queue_->push(Message{from_wire(sample)}, partition_of(info.publication_handle));
   }
 }
 
@@ -63,7 +68,7 @@ void ReaderListener::drain_vehicle_state(dds::DataReader& reader) {
     if (peers_.on_sample(instance, key_of(info.publication_handle), state.id)) {
       queue_->push(PeerEvent{state.id, true});
     }
-    queue_->push(Message{std::move(state)});
+    queue_->push(Message{std::move(state)}, partition_of(info.publication_handle));
   }
 }
 

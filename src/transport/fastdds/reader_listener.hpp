@@ -11,6 +11,7 @@
 #include <mutex>
 
 #include "peer_tracker.hpp"
+#include "writer_partitions.hpp"
 #include "row/transport/backend.hpp"
 
 namespace row::transport::fastdds {
@@ -22,7 +23,9 @@ class ReaderListener final : public eprosima::fastdds::dds::DataReaderListener {
   /// @param topic the topic of the reader this listener is attached to.
   /// @param own the GUID prefix of the backend's own participant: its samples are not delivered.
   /// @param queue where decoded samples and peer events go; not null.
-  ReaderListener(Topic topic, const eprosima::fastrtps::rtps::GuidPrefix_t& own, std::shared_ptr<IncomingQueue> queue);
+  /// @param partitions when not null (a partitioned backend), each message is pushed with its writer's partition.
+  ReaderListener(Topic topic, const eprosima::fastrtps::rtps::GuidPrefix_t& own, std::shared_ptr<IncomingQueue> queue,
+                 const WriterPartitions* partitions = nullptr);
 
   /// Takes every available sample (valid ones are pushed; on vehicle_state, dispose/unregister become losses).
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override;
@@ -51,6 +54,8 @@ class ReaderListener final : public eprosima::fastdds::dds::DataReaderListener {
   void drain_vehicle_state(eprosima::fastdds::dds::DataReader& reader);
   /// @return true when `publication` is a writer of this backend's own participant.
   bool from_self(const eprosima::fastdds::dds::InstanceHandle_t& publication) const;
+  /// @return the partition of the writer of a sample (Received::partition).
+  std::optional<std::string> partition_of(const eprosima::fastdds::dds::InstanceHandle_t& publication) const;
   /// Reports every vehicle that `writer` alone kept alive as lost.
   void writer_lost(const eprosima::fastdds::dds::InstanceHandle_t& writer);
   /// Reports the vehicle of `instance` lost if it was alive (the caller holds mutex_).
@@ -59,6 +64,7 @@ class ReaderListener final : public eprosima::fastdds::dds::DataReaderListener {
   Topic topic_;
   eprosima::fastrtps::rtps::GuidPrefix_t own_;
   std::shared_ptr<IncomingQueue> queue_;
+  const WriterPartitions* partitions_;  // the backend's, outlives this listener; null: no partitions
   std::mutex mutex_;   // serialises the callbacks (taken before the queue's own lock, never the other way round)
   PeerTracker peers_;  // vehicle_state only
 };

@@ -1,0 +1,22 @@
+# DDS Security (docs/security.md): one gtest executable that makes its own key material with `row security init`
+# and drives security_probe processes, registered once per vendor. Domain ids 120-129; through scripts/netns-run
+# (a network namespace of its own when root, where the capture test sniffs `lo`); serialised with the other DDS tests.
+add_executable(security_probe security_probe.cpp)
+target_link_libraries(security_probe PRIVATE row::transport)
+row_set_warnings(security_probe)
+add_executable(test_security test_security.cpp)
+target_link_libraries(test_security PRIVATE row::transport GTest::gtest)
+row_set_warnings(test_security)
+
+function(row_add_security name vendor domain)
+  add_test(NAME security.${name}
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/netns-run $<TARGET_FILE:test_security> --vendor=${vendor}
+                   --domain=${domain} --probe=$<TARGET_FILE:security_probe> --row=$<TARGET_FILE:row> ${ARGN})
+  set_tests_properties(security.${name} PROPERTIES LABELS "security;${vendor}" TIMEOUT 300 RESOURCE_LOCK dds)
+endfunction()
+if(ROW_WITH_CYCLONEDDS)
+  row_add_security(cyclonedds cyclonedds 121)
+endif()
+if(ROW_WITH_FASTDDS)
+  row_add_security(fastdds fastdds 122)
+endif()

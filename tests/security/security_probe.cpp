@@ -1,0 +1,237 @@
+// A participant for the DDS Security tests (test_security.cpp) and for the round-trip cost of security
+// (docs/security.md). One Transport, secure or not, and a role:
+//   talker     publishes its VehicleState and a MergeRequest to --to (a marker id no certificate carries) as
+//              vehicle --as (default: --id), every 1/--rate s, for --limit s;
+//   listener   counts what it receives for --limit s;
+//   requester  asks --peer once a second (a fresh RequesterSession each time) and records how the core handled
+//              each response (ResponseHandling);
+//   liar       answers every request addressed to --answer-for with a consent sent as vehicle --as;
+//   responder  answers the requests addressed to it (rational responder), as transport_probe does;
+//   pinger     waits for --peer, then sends --count requests one after the other and prints the round trips.
+// Security: --secure=DIR uses the files `row security init DIR` made for identity --identity (default --id) and
+// publishes in the partition of that identity (--partition overrides it; --partitioned turns partitions on without
+// security). Every role but the pinger ends with one line "RESULT key=value ..." on stdout, and the process exits 0;
+// 2 means the transport could not be opened (its message on stderr).
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "row/protocol/requester.hpp"
+#include "row/protocol/responder.hpp"
+#include "row/transport/transport.hpp"
+
+namespace {
+
+using namespace row;
+using Clock = std::chrono::steady_clock;
+
+std::string arg(int argc, char** argv, const char* name, const char* fallback) {
+  const std::size_t n = std::strlen(name);
+  for (int i = 1; i < argc; ++i) {
+    if (std::strncmp(argv[i], name, n) == 0 && argv[i][n] == '=') return argv[i] + n + 1;
+    if (std::strcmp(argv[i], name) == 0) return "1";
+  }
+  return fallback;
+}
+
+/// Stamps on the host's monotonic clock, the same in every probe (validation compares them).
+Time now() { return std::chrono::duration_cast<Time>(Clock::now().time_since_epoch()); }
+
+struct Counts {
+  std::map<std::string, int> accepted_from;  // sender -> messages accepted by the transport
+  int accepted = 0;
+  int requests_to_marker = 0;
+  std::map<std::string, int> handling;  // requester: ResponseHandling -> count
+};
+
+void print_result(const Counts& c, const transport::TransportStats& stats) {
+  std::printf("RESULT accepted=%d refused=%llu wrong_partition=%llu to_marker=%d", c.accepted,
+              static_cast<unsigned long long>(stats.refused_total()),
+              static_cast<unsigned long long>(
+                  stats.refused[static_cast<std::size_t>(transport::Refusal::wrong_partition)]),
+              c.requests_to_marker);
+  for (const auto& [sender, n] : c.accepted_from) std::printf(" from_%s=%d", sender.c_str(), n);
+  for (const auto& [h, n] : c.handling) std::printf(" handling_%s=%d", h.c_str(), n);
+  std::printf("\n");
+  std::fflush(stdout);
+}
+
+int ping(transport::Transport& t, const std::string& id, const std::string& peer, int count, double limit_s) {
+  using namespace std::chrono;
+  const auto give_up = Clock::now() + duration_cast<Clock::duration>(duration<double>(limit_s));
+  std::vector<transport::Incoming> in;
+  bool seen = false;
+  while (!seen && Clock::now() < give_up) {
+    t.wait_for(milliseconds{50});
+    in.clear();
+    t.drain(now(), in);
+    for (const auto& item : in) {
+      if (const auto* m = std::get_if<Message>(&item); m && sender_of(*m) == peer) seen = true;
+    }
+  }
+  if (!seen) {
+    std::fprintf(stderr, "pinger: never heard %s\n", peer.c_str());
+    return 1;
+  }
+  std::this_thread::sleep_for(milliseconds{1000});  // let every endpoint match (secure matching takes longer)
+  std::vector<double> rtt_us;
+  for (int i = 1; i <= count && Clock::now() < give_up; ++i) {
+    MergeRequest r;
+    r.request_id = static_cast<RequestId>(i);
+    r.from = id;
+    r.to = peer;
+    r.target_lane = 2;
+    r.sent_at = now();
+    const auto sent = Clock::now();
+    t.publish(r, r.sent_at);
+    bool answered = false;
+    while (!answered && Clock::now() < give_up) {
+      t.wait_for(milliseconds{100});
+      in.clear();
+      t.drain(now(), in);
+      for (const auto& item : in) {
+        const auto* m = std::get_if<Message>(&item);
+        if (const auto* a = m ? std::get_if<MergeResponse>(m) : nullptr; a && a->request_id == r.request_id) {
+          answered = true;
+        }
+      }
+    }
+    if (answered) rtt_us.push_back(duration<double, std::micro>(Clock::now() - sent).count());
+  }
+  if (rtt_us.empty()) return 1;
+  std::sort(rtt_us.begin(), rtt_us.end());
+  auto q = [&](double p) {
+    const auto n = static_cast<double>(rtt_us.size());
+    return rtt_us[std::min(rtt_us.size() - 1, static_cast<std::size_t>(p * n))];
+  };
+  std::printf("round trips %zu of %d: min %.0f p50 %.0f p90 %.0f p99 %.0f max %.0f us\n", rtt_us.size(), count,
+              rtt_us.front(), q(0.5), q(0.9), q(0.99), rtt_us.back());
+  return static_cast<int>(rtt_us.size()) == count ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace std::chrono;
+  const std::string vendor = arg(argc, argv, "--vendor", "cyclonedds");
+  const std::string role = arg(argc, argv, "--role", "listener");
+  const std::string id = arg(argc, argv, "--id", "probe");
+  const std::string as = arg(argc, argv, "--as", id.c_str());
+  const std::string identity = arg(argc, argv, "--identity", id.c_str());
+  const std::string secure = arg(argc, argv, "--secure", "");
+  const std::string peer = arg(argc, argv, "--peer", "");
+  const std::string to = arg(argc, argv, "--to", "zzMarker");
+  const std::string answer_for = arg(argc, argv, "--answer-for", "");
+  const int domain = std::atoi(arg(argc, argv, "--domain", "120").c_str());
+  const double rate = std::atof(arg(argc, argv, "--rate", "20").c_str());
+  const double limit_s = std::atof(arg(argc, argv, "--limit", "10").c_str());
+  const int count = std::atoi(arg(argc, argv, "--count", "1000").c_str());
+
+  transport::BackendConfig config;
+  config.domain_id = domain;
+  config.participant_name = id;
+  if (!secure.empty()) {
+    const std::filesystem::path d{secure};
+    config.security.identity_ca = (d / "ca_cert.pem").string();
+    config.security.permissions_ca = (d / "ca_cert.pem").string();
+    config.security.governance = (d / "governance.p7s").string();
+    config.security.identity_certificate = (d / identity / "cert.pem").string();
+    config.security.private_key = (d / identity / "key.pem").string();
+    config.security.permissions = (d / identity / "permissions.p7s").string();
+    config.partition = identity;
+  } else if (arg(argc, argv, "--partitioned", "") == "1") {
+    config.partition = identity;
+  }
+  config.partition = arg(argc, argv, "--partition", config.partition.c_str());
+
+  auto opened = transport::Transport::open(vendor, config);
+  if (auto* e = std::get_if<transport::Error>(&opened)) {
+    std::fprintf(stderr, "security_probe: %s\n", e->message.c_str());
+    return 2;
+  }
+  auto& t = *std::get<std::unique_ptr<transport::Transport>>(opened);
+  if (role == "pinger") return ping(t, id, peer, count, limit_s);
+  std::printf("ready\n");
+  std::fflush(stdout);
+
+  ResponderEndpoint responder(id, std::make_unique<RationalResponder>());
+  std::optional<RequesterSession> session;
+  Rng rng(1);
+  Counts counts;
+  VehicleState self;
+  self.id = as;
+  self.lane = 2;
+  self.target_lane = 2;
+  self.speed_mps = 20.0;
+  RequestId next_request = 1;
+  const auto start = Clock::now();
+  const auto period = duration_cast<nanoseconds>(duration<double>(1.0 / rate));
+  auto last_ask = start - seconds{10};
+  std::vector<transport::Incoming> in;
+  while (duration<double>(Clock::now() - start).count() < limit_s) {
+    self.stamp = now();
+    ++self.seq;
+    // publish() validates as a receiver would; the sender names are the caller's business (that is the test).
+    if (role != "listener") t.publish(self, now());
+    if (role == "talker") {
+      MergeRequest r;
+      r.request_id = next_request++;
+      r.from = as;
+      r.to = to;
+      r.target_lane = 2;
+      r.sent_at = now();
+      t.publish(r, now());
+    }
+    if (role == "requester" && Clock::now() - last_ask >= seconds{1}) {
+      last_ask = Clock::now();
+      MergeRequest r;
+      r.request_id = next_request++;
+      r.from = id;
+      r.to = peer;
+      r.target_lane = 2;
+      r.sent_at = now();
+      session.emplace(r, seconds{3});
+      t.publish(r, now());
+    }
+    t.wait_for(period);
+    in.clear();
+    t.drain(now(), in);
+    for (const auto& item : in) {
+      const auto* m = std::get_if<Message>(&item);
+      if (!m) continue;
+      ++counts.accepted;
+      ++counts.accepted_from[sender_of(*m)];
+      const auto* request = std::get_if<MergeRequest>(m);
+      if (request && request->to == to) ++counts.requests_to_marker;
+      if (request && role == "responder" && request->to == id) {
+        ResponderContext c;
+        c.own_speed_mps = 20.0;
+        c.requester_speed_mps = 20.0;
+        c.gap_to_requester_m = 50.0;
+        if (auto response = responder.on_request(*request, c, now(), rng)) t.publish(*response, now());
+      }
+      if (request && role == "liar" && request->to == answer_for) {
+        MergeResponse lie;
+        lie.request_id = request->request_id;
+        lie.from = as;
+        lie.to = request->from;
+        lie.decision = Decision::consent;
+        lie.sent_at = now();
+        t.publish(lie, now());
+      }
+      if (const auto* response = std::get_if<MergeResponse>(m); response && session && role == "requester") {
+        ++counts.handling[to_string(session->on_response(*response, now()))];
+      }
+    }
+  }
+  print_result(counts, t.stats());
+  return 0;
+}
