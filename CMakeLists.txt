@@ -20,6 +20,7 @@ set(SANITIZER "" CACHE STRING "Sanitizers to build with: address, undefined, or 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(warnings)
 include(sanitizers)
+include(fuzz)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
@@ -29,6 +30,7 @@ add_subdirectory(src/transport)
 add_subdirectory(src/scenario)
 add_subdirectory(src/fleet)
 add_subdirectory(src/trace)
+add_subdirectory(src/experiment)
 add_subdirectory(agents)
 
 if(BUILD_TESTING)

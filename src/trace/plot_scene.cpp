@@ -70,7 +70,9 @@ std::vector<Negotiation> negotiation_windows(const Trace& trace, const VehicleId
   }
   std::vector<Negotiation> windows;
   for (const MergeRequest* r : requests) {
-    Time end = r->sent_at + trace.header.params.feedback_window;
+    // Saturated: a trace's times and window are any non-negative int64, and their sum must not overflow.
+    const Duration window = trace.header.params.feedback_window;
+    Time end = r->sent_at > Time::max() - window ? Time::max() : r->sent_at + window;
     // A reject ends the negotiation; after a consent it lasts until the lane change starts (a status).
     for (const MergeResponse* a : answers) {
       if (a->from == r->to && a->request_id == r->request_id && a->sent_at >= r->sent_at &&
@@ -119,7 +121,9 @@ std::vector<Band> bands_of(const Trace& trace, const TraceVehicle& m, const Stat
     const auto forbidden = forbidden_f2(ego.speed_mps, f2->speed_mps, p);
     const auto boundary = negotiable_boundary_f2(ego.speed_mps, f2->speed_mps, p);
     if (!forbidden || !boundary) continue;
-    const bool contiguous = !bands.empty() && bands.back().f2 == f2->id && t - previous <= trace.header.step * 3 / 2;
+    // Within 1.5 steps of the previous band; written so that a trace's step (any positive int64) cannot overflow.
+    const bool contiguous =
+        !bands.empty() && bands.back().f2 == f2->id && t - previous - trace.header.step <= trace.header.step / 2;
     if (!contiguous) bands.push_back(Band{m.id, f2->id, {}});
     const double base = f2->position_m + p.vehicle_length_m;
     bands.back().rows.push_back(

@@ -99,8 +99,8 @@ std::optional<std::string> problem_of(const MergeResponse& r) {
 }
 std::optional<std::string> problem_of(const MergeStatus& s) {
   return first({id_problem("merge_status vehicle", s.vehicle),
-                enum_problem("merge_status phase", s.phase, MergePhase::aborted),
-                enum_problem("merge_status reason", s.reason, StatusReason::lane_reached),
+                enum_problem("merge_status phase", s.phase, last_merge_phase),
+                enum_problem("merge_status reason", s.reason, last_status_reason),
                 time_problem("merge_status stamp", s.stamp)});
 }
 std::optional<std::string> problem_of(const ClockTick&) { return std::string("clock ticks are not recorded"); }

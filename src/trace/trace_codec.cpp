@@ -160,8 +160,8 @@ std::variant<Message, std::string> get(const pb::MergeResponse& o) {
 std::variant<Message, std::string> get(const pb::MergeStatus& o) {
   MergeStatus s;
   const auto version = version_of(o.version());
-  const auto phase = enum_of(o.phase(), MergePhase::aborted);
-  const auto reason = enum_of(o.reason(), StatusReason::lane_reached);
+  const auto phase = enum_of(o.phase(), last_merge_phase);
+  const auto reason = enum_of(o.reason(), last_status_reason);
   if (!version) return std::string("merge_status: version ") + std::to_string(o.version()) + " does not fit 16 bits";
   if (!phase) return "merge_status: unknown phase " + std::to_string(o.phase());
   if (!reason) return "merge_status: unknown status reason " + std::to_string(o.reason());

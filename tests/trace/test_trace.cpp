@@ -471,12 +471,12 @@ TEST(TraceParse, OutOfRangeValues) {
       {"phase", entry_with([](pb::TraceEntry& e) {
          auto& m = *e.mutable_merge_status();
          m.set_vehicle("ego");
-         m.set_phase(4);
+         m.set_phase(static_cast<std::uint32_t>(last_merge_phase) + 1);
        })},
       {"status reason", entry_with([](pb::TraceEntry& e) {
          auto& m = *e.mutable_merge_status();
          m.set_vehicle("ego");
-         m.set_reason(11);
+         m.set_reason(static_cast<std::uint32_t>(last_status_reason) + 1);
        })},
       {"16 bits", entry_with([](pb::TraceEntry& e) {
          auto& m = *e.mutable_merge_request();
