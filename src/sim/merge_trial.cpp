@@ -1,13 +1,17 @@
 #include "row/sim/merge_trial.hpp"
 
+#include <random>
+
 #include "row/sim/traffic.hpp"
 
 namespace row::sim {
 
-World make_merge_world(const MergeTrialSetup& s, std::uint64_t seed) {
-  Rng rng(seed);
-  Rng traffic_rng = rng.split();
-  World world(s.params, s.step);
+std::vector<SeededVehicle> merge_trial_vehicles(const MergeTrialSetup& s, std::uint64_t seed) {
+  // The seeds are successive outputs of one mt19937_64 seeded `seed`: the first seeds the traffic, the others the
+  // vehicles in order. (The same values as Rng(seed).split() called in that order.)
+  std::mt19937_64 seeds(seed);
+  Rng traffic_rng(seeds());
+  std::vector<SeededVehicle> out;
 
   VehicleSetup ego;
   ego.id = ego_id;
@@ -18,7 +22,7 @@ World make_merge_world(const MergeTrialSetup& s, std::uint64_t seed) {
   ego.desired_speed_mps = s.ego_speed_mps;
   ego.role = Role::merging;
   ego.strategy = s.strategy;
-  world.add(ego, rng.split());
+  out.push_back({ego, seeds()});
 
   // Enough traffic behind the ego for it to drop back through for the whole trial.
   TrafficSpec traffic;
@@ -29,8 +33,27 @@ World make_merge_world(const MergeTrialSetup& s, std::uint64_t seed) {
   traffic.from_m = -(s.params.search_horizon_m + 200.0 + s.params.drop_back_speed_delta_mps * to_seconds(s.time_cap));
   traffic.responder = s.responder;
   traffic.consent_probability = s.consent_probability;
-  for (const auto& v : generate_traffic(traffic, s.params, traffic_rng)) world.add(v, rng.split());
+  for (const auto& v : generate_traffic(traffic, s.params, traffic_rng)) out.push_back({v, seeds()});
+  return out;
+}
+
+std::uint64_t merge_channel_seed(std::uint64_t vehicle_seed) noexcept {
+  // scenario::channel_seed: vehicle_seed(vehicle_seed ^ 0xC4A77E1FA017, 0), SplitMix64 with one golden-ratio step.
+  std::uint64_t z = (vehicle_seed ^ 0xC4A77E1FA017ULL) + 0x9E3779B97F4A7C15ULL;
+  z = (z ^ (z >> 30U)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27U)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31U);
+}
+
+World make_merge_world(const MergeTrialSetup& s, const std::vector<SeededVehicle>& vehicles) {
+  World world(s.params, s.step);
+  world.set_channel_faults(s.channel_faults);  // before add(): each receiver gets its channel as it is added
+  for (const auto& v : vehicles) world.add(v.setup, Rng(v.seed), merge_channel_seed(v.seed));
   return world;
+}
+
+World make_merge_world(const MergeTrialSetup& s, std::uint64_t seed) {
+  return make_merge_world(s, merge_trial_vehicles(s, seed));
 }
 
 MergeTrialResult run_merge_trial(const MergeTrialSetup& s, std::uint64_t seed) {

@@ -21,6 +21,9 @@ struct MergeTrialSetup {
   double lane_speed_mps = 20.0;  ///< v_L2 (Section 5.1)
   Duration step = std::chrono::milliseconds{100};
   Duration time_cap = std::chrono::seconds{300};  ///< a trial that has not merged by then ends uncompleted
+  /// Transport faults on every receiver's channel (World::set_channel_faults); none by default. Each vehicle's
+  /// channel is seeded merge_channel_seed(its seed), so a faulty trial is as reproducible as a clean one.
+  transport::ChannelFaults channel_faults;
 };
 
 struct MergeTrialResult {
@@ -41,7 +44,27 @@ inline constexpr const char* ego_id = "ego";
 /// collision happens, or the cap. Deterministic: same setup and seed, same result.
 MergeTrialResult run_merge_trial(const MergeTrialSetup& setup, std::uint64_t seed);
 
+/// One vehicle of a trial's world and the seed of its own random stream: the world adds it as
+/// `World::add(setup, Rng(seed))`, a vehicle process of a scenario as `Vehicle(setup, params, Rng(seed))`.
+struct SeededVehicle {
+  VehicleSetup setup;
+  std::uint64_t seed = 0;
+};
+
+/// @return the vehicles of the trial seeded `seed`, in the order make_merge_world adds them: the ego, then the
+/// target lane front to back (for writing a trial as a scenario: `row experiment trial-scenario`).
+std::vector<SeededVehicle> merge_trial_vehicles(const MergeTrialSetup& setup, std::uint64_t seed);
+
 /// @return the world run_merge_trial would run, before its first step (for tests and traces).
 World make_merge_world(const MergeTrialSetup& setup, std::uint64_t seed);
+
+/// @return a world of `vehicles` (as merge_trial_vehicles lists them, possibly edited: the failure trial gives the
+/// traffic a fault) with the setup's params, step and channel faults. make_merge_world is
+/// make_merge_world(setup, merge_trial_vehicles(setup, seed)).
+World make_merge_world(const MergeTrialSetup& setup, const std::vector<SeededVehicle>& vehicles);
+
+/// @return the seed of the faulty channel of the vehicle seeded `vehicle_seed`: the same value as
+/// scenario::channel_seed (which row::sim cannot link), so a fleet run of the trial draws the same losses.
+std::uint64_t merge_channel_seed(std::uint64_t vehicle_seed) noexcept;
 
 }  // namespace row::sim

@@ -1,0 +1,17 @@
+# The experiments: runner and statistics (unit), determinism across thread counts, and a sample of Fig 9 trials
+# run as fleets of processes over Cyclone DDS against their in-process outcomes.
+row_add_test(test_experiment test_experiment.cpp LIBS row::experiment)
+
+add_test(NAME experiment.same_csv_any_threads
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/same_csv.sh $<TARGET_FILE:row> ${CMAKE_COMMAND})
+set_tests_properties(experiment.same_csv_any_threads PROPERTIES LABELS core TIMEOUT 300
+                     PASS_REGULAR_EXPRESSION "identical CSV files on 1 and 2 threads")
+
+if(ROW_WITH_CYCLONEDDS)
+  # Domain ids 130-139 are this directory's.
+  add_test(NAME experiment.fleet_sample.cyclonedds
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/netns-run ${CMAKE_CURRENT_SOURCE_DIR}/fleet_sample.sh $<TARGET_FILE:row>
+                   130 10)
+  set_tests_properties(experiment.fleet_sample.cyclonedds PROPERTIES LABELS "transport;fleet;cyclonedds"
+                       TIMEOUT 1200 RESOURCE_LOCK dds PASS_REGULAR_EXPRESSION "same outcome in-process and over")
+endif()
