@@ -56,6 +56,19 @@ std::vector<ChildExit> Children::wait_all(std::chrono::milliseconds limit) {
   return out;
 }
 
+std::optional<ChildExit> Children::kill_one(const std::string& name) {
+  for (auto it = running_.begin(); it != running_.end(); ++it) {
+    if (it->name != name) continue;
+    ::kill(it->pid, SIGKILL);
+    int status = 0;
+    ::waitpid(it->pid, &status, 0);
+    ChildExit e{it->name, it->pid, -1, SIGKILL};
+    running_.erase(it);
+    return e;
+  }
+  return std::nullopt;
+}
+
 std::vector<ChildExit> Children::end_all(std::chrono::milliseconds grace) {
   for (const auto& c : running_) ::kill(c.pid, SIGTERM);
   std::vector<ChildExit> out = wait_all(grace);

@@ -31,6 +31,8 @@ class Children {
   std::vector<ChildExit> poll();
   /// Sends SIGTERM to every running child, waits up to `grace`, then SIGKILLs and reaps the rest.
   std::vector<ChildExit> end_all(std::chrono::milliseconds grace);
+  /// Kills (SIGKILL: it may be stopped) and reaps the child named `name`, if it runs. @return its exit.
+  std::optional<ChildExit> kill_one(const std::string& name);
   /// Waits up to `limit` for every child to exit by itself; @return the exits seen.
   std::vector<ChildExit> wait_all(std::chrono::milliseconds limit);
   std::size_t running() const noexcept { return running_.size(); }

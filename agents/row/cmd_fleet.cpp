@@ -1,6 +1,7 @@
 // row fleet: run a scenario as one process per vehicle over DDS, supervise it, print a summary.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -38,6 +39,10 @@ void print_summary(const scenario::Plan& plan, const FleetResult& r, const fleet
   std::printf("\n");
   if (!r.why.empty()) std::printf("  reason: %s\n", r.why.c_str());
   for (const auto& line : r.vehicle_exits) std::printf("  %s\n", line.c_str());
+  for (const auto& l : r.lost) {
+    std::printf("  lost %s at step %lld (t = %.1f s): %s; the run went on without it\n", l.id.c_str(),
+                static_cast<long long>(l.step), to_seconds(plan.step * l.step), l.why.c_str());
+  }
 
   std::printf("\nMerging vehicles:\n  %-10s %-8s %-10s %8s %9s %10s %9s %10s %8s\n", "vehicle", "strategy", "outcome",
               "time_s", "requests", "consented", "rejected", "timed_out", "returns");
@@ -92,8 +97,24 @@ std::optional<trace::TraceWriter> open_recorder(const std::string& path, const s
   return writer;
 }
 
-std::vector<trace::TraceEvent> events_of(const Referee& referee, const FleetResult& r) {
+void print_expectations(const scenario::Plan& plan, const std::vector<std::string>& unmet) {
+  if (!plan.expect.any()) return;
+  if (unmet.empty()) {
+    std::printf("Expectations of the scenario: all met\n");
+    return;
+  }
+  std::printf("Expectations of the scenario: %zu NOT MET\n", unmet.size());
+  for (const auto& line : unmet) std::printf("  %s\n", line.c_str());
+}
+
+std::vector<trace::TraceEvent> events_of(const fleet::RunJudge& judge, const FleetResult& r,
+                                         const std::vector<std::string>& unmet) {
+  const Referee& referee = judge.referee();
   std::vector<trace::TraceEvent> events;
+  for (const auto& l : r.lost) {
+    events.push_back({fleet::step_time(l.step, judge.plan().step), "vehicle_lost", l.id, "", l.why});
+  }
+  for (const auto& line : unmet) events.push_back({Time{}, "expectation_unmet", "", "", line});
   for (const auto& v : referee.violations()) {
     events.push_back({v.at, "violation", v.vehicle, v.against, std::string(to_string(v.kind)) + ": " + v.detail});
   }
@@ -131,6 +152,7 @@ void add_fleet(CLI::App& app, Context& context) {
     std::string trace;
     double startup_s = 20.0;
     double step_s = 10.0;
+    double loss_s = 3.0;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("fleet", "Run a scenario as a fleet of vehicle processes over DDS");
@@ -143,8 +165,12 @@ void add_fleet(CLI::App& app, Context& context) {
   cmd->add_option("--startup-bound", o->startup_s, "every vehicle must join within this, wall s")->capture_default_str();
   cmd->add_option("--step-bound", o->step_s, "every vehicle must report a step within this, wall s")
       ->capture_default_str();
+  cmd->add_option("--loss-bound", o->loss_s,
+                  "a vehicle silent this long while others report is lost and the run goes on without it, wall s")
+      ->capture_default_str();
   cmd->footer("Exit codes: 0 the run completed without collision, 1 a collision happened, 3 a vehicle failed or "
-              "the fleet stalled, 4 interrupted, 2 bad scenario or set-up.");
+              "the fleet stalled, 4 interrupted, 5 the scenario's expectations were not met, 2 bad scenario or "
+              "set-up.");
   cmd->callback([o, &context] {
     const auto& stop = install_stop_handlers();
     context.exit_code = 2;
@@ -171,12 +197,13 @@ void add_fleet(CLI::App& app, Context& context) {
     settings.self_exe = self_exe();
     settings.startup_bound = std::chrono::milliseconds{static_cast<long long>(o->startup_s * 1000)};
     settings.step_bound = std::chrono::milliseconds{static_cast<long long>(o->step_s * 1000)};
+    settings.loss_bound = std::chrono::milliseconds{static_cast<long long>(o->loss_s * 1000)};
     settings.progress = !o->quiet && ::isatty(2);
     settings.spawn = !o->no_spawn;
+    settings.secure = o->plan.secure;  // docs/security.md
     settings.vendor_config = o->vendor_config;  // a progress line only where a person watches
 
-    Referee referee(plan->params);
-    fleet::RunTally tally;
+    fleet::RunJudge judge(*plan);
     const std::string trace_path = !o->trace.empty() ? o->trace
                                                      : "row-" + plan->name + "-seed" + std::to_string(plan->seed) +
                                                            "-" + plan->vendor + ".trace";
@@ -184,20 +211,15 @@ void add_fleet(CLI::App& app, Context& context) {
     if (!recorder) return;
     const FleetResult r = run_fleet(*plan, settings, stop, [&](fleet::Step k, const std::vector<Message>& messages) {
       for (const auto& m : messages) recorder->write(k, m);
-      std::vector<VehicleState> states;
-      for (const auto& m : messages) {
-        if (const auto* s = std::get_if<VehicleState>(&m)) {
-          states.push_back(*s);
-        } else {
-          referee.observe(m);
-        }
-      }
-      referee.judge(fleet::step_time(k + 1, plan->step), states);
-      tally.add_step(messages);
+      judge.add_step(k, messages);
     });
+    for (const auto& l : r.lost) judge.add_lost(l);
     if (!scratch.empty()) std::filesystem::remove_all(scratch);
-    print_summary(*plan, r, tally, referee);
-    recorder->write_events(events_of(referee, r));
+    const Referee& referee = judge.referee();
+    print_summary(*plan, r, judge.tally(), referee);
+    const auto unmet = judge.unmet();
+    print_expectations(*plan, unmet);
+    recorder->write_events(events_of(judge, r, unmet));
     if (auto error = recorder->close()) std::fprintf(stderr, "row fleet: trace: %s\n", error->c_str());
     print_trace_line(trace_path);
     switch (r.end) {
@@ -206,7 +228,13 @@ void add_fleet(CLI::App& app, Context& context) {
       case FleetResult::End::setup_error: context.exit_code = 2; break;
       default: context.exit_code = 3; break;
     }
-    if (r.end == FleetResult::End::completed && !r.vehicle_exits.empty()) context.exit_code = 3;
+    // Vehicles lost mid-run fail the run unless the scenario expected to lose them.
+    const bool lost_unexpected = std::any_of(r.lost.begin(), r.lost.end(), [&](const fleet::LostVehicle& l) {
+      return std::find(plan->expect.lost.begin(), plan->expect.lost.end(), l.id) == plan->expect.lost.end();
+    });
+    const bool exits_unexpected = r.vehicle_exits.size() > r.lost.size();
+    if (r.end == FleetResult::End::completed && (lost_unexpected || exits_unexpected)) context.exit_code = 3;
+    if (context.exit_code <= 1 && !unmet.empty()) context.exit_code = 5;
   });
 }
 

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "children.hpp"
+#include "plan_options.hpp"
 #include "row/transport/transport.hpp"
 
 namespace row::cli {
@@ -57,6 +58,11 @@ void run_realtime_observer(const scenario::Plan& plan, const FleetSettings& sett
     }
     for (const auto& e : children.poll()) {
       if (e.code == 0 || e.code == 10 || e.code == 11) continue;
+      if (e.signal != 0 && next >= 0) {  // killed mid-run: lost; in real time the others just stop hearing it
+        result.lost.push_back({e.name, next, "exited: " + e.describe()});
+        result.vehicle_exits.push_back(e.describe());
+        continue;
+      }
       result.end = FleetResult::End::vehicle_failed;
       result.why = "vehicle " + e.describe() + " before the end of the run";
       result.vehicle_exits.push_back(e.describe());
@@ -80,7 +86,7 @@ FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings,
   };
 
   if (plan.vendor == "inproc") {
-    fleet::run_inproc(plan, [&](fleet::Step k, const std::vector<Message>& m) {
+    result.lost = fleet::run_inproc(plan, [&](fleet::Step k, const std::vector<Message>& m) {
       on_step(k, m);
       result.steps = k + 1;
     });
@@ -91,6 +97,7 @@ FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings,
   config.domain_id = plan.domain_id;
   config.participant_name = "fleet";
   config.vendor_config_file = settings.vendor_config;
+  if (settings.secure) use_security(*settings.secure, "fleet", config);  // docs/security.md
   auto opened = transport::Transport::open(plan.vendor == "mixed" ? "cyclonedds" : plan.vendor, config);
   if (auto* e = std::get_if<transport::Error>(&opened)) {
     result.end = FleetResult::End::setup_error;
@@ -159,6 +166,18 @@ FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings,
       awaited = master.awaited();
       awaited_since = Clock::now();
     }
+    // Some vehicles reported the awaited step and some did not, for longer than the loss bound: the silent ones are
+    // lost (frozen, cut off), and the run goes on without them.
+    const auto missing = master.missing();
+    if (awaited >= 0 && !missing.empty() && missing.size() < master.vehicles().size() &&
+        Clock::now() - awaited_since > settings.loss_bound) {
+      for (const auto& id : missing) {
+        master.drop(id);
+        result.lost.push_back({id, awaited, "no report within " + std::to_string(settings.loss_bound.count()) + " ms"});
+      }
+      awaited_since = Clock::now();
+      continue;
+    }
     const auto bound = awaited < 0 ? settings.startup_bound : settings.step_bound;
     if (Clock::now() - awaited_since > bound) {
       result.end = FleetResult::End::stalled;
@@ -168,6 +187,12 @@ FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings,
       break;
     }
     for (const auto& e : children.poll()) {  // a vehicle leaves only after the closing tick: any exit now is early
+      if (awaited >= 0 && master.vehicles().count(e.name) > 0 && master.vehicles().size() > 1) {
+        master.drop(e.name);  // crashed or killed mid-run: lost, and the others go on
+        result.lost.push_back({e.name, awaited, "exited: " + e.describe()});
+        result.vehicle_exits.push_back(e.describe());
+        continue;
+      }
       result.end = FleetResult::End::vehicle_failed;
       result.why = "vehicle " + e.describe() + " before the end of the run";
       result.vehicle_exits.push_back(e.describe());
@@ -183,6 +208,8 @@ FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings,
     t.publish(ClockTick{static_cast<std::uint64_t>(last), fleet::step_time(last, plan.step), 0}, now);  // closing
   }
 
+  // Lost vehicles are no part of the run's end: a stopped or frozen one would never exit by itself.
+  for (const auto& l : result.lost) children.kill_one(l.id);
   // Let the vehicles finish by themselves after a complete run; end them otherwise. Every child is reaped.
   auto exits = result.end == FleetResult::End::completed ? children.wait_all(std::chrono::milliseconds{10000})
                                                          : std::vector<ChildExit>{};

@@ -2,12 +2,14 @@
 // row fleet's run: start the vehicle processes, drive the lockstep clock, observe, supervise, end everything.
 #include <atomic>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "row/core/referee.hpp"
 #include "row/fleet/clock_master.hpp"
 #include "row/fleet/inproc_run.hpp"
+#include "row/fleet/run_judge.hpp"
 #include "row/fleet/step_observer.hpp"
 #include "row/scenario/scenario.hpp"
 
@@ -21,12 +23,17 @@ struct FleetSettings {
   bool progress = true;
   bool spawn = true;                           ///< false: the vehicles are started elsewhere (containers, hosts)
   std::string vendor_config;                   ///< the fleet participant's vendor XML; empty: loopback only
+  std::optional<std::string> secure;           ///< --secure DIR: DDS Security, the fleet's identity "fleet"
+  /// A vehicle whose report of a step has not come within this, while others' did, is lost: the run goes on
+  /// without it. (When nobody reports, the run has stalled: step_bound.)
+  std::chrono::milliseconds loss_bound{3000};
 };
 
 struct FleetResult {
   enum class End { completed, vehicle_failed, stalled, interrupted, setup_error } end = End::completed;
   std::string why;                         ///< for every end but completed
   std::vector<std::string> vehicle_exits;  ///< one line per vehicle process that did not exit 0
+  std::vector<fleet::LostVehicle> lost;    ///< vehicles the run went on without
   fleet::Step steps = 0;                   ///< steps completed
   double wall_s = 0.0;
 };

@@ -3,6 +3,7 @@
 // Section 6.2 during it, the status messages. The two differ in how a move may start (start_or_negotiate).
 #include <set>
 
+#include "row/core/fcfs.hpp"
 #include "row/core/strategy.hpp"
 
 namespace row::detail {
@@ -22,6 +23,8 @@ class MergingBase : public LaneChangeStrategy {
   virtual bool start_or_negotiate(const StrategyInput& in, const Neighbours& n, StrategyOutput& out) = 0;
   /// In negotiation: drive the open session. Only the new strategy negotiates.
   virtual void negotiate(const StrategyInput& in, const Neighbours& n, StrategyOutput& out);
+  /// In negotiation: end the open session without a move (FCFS lost); back to longitudinal adjustment.
+  virtual void end_negotiation(Time now);
   /// Turn signal before the move (new strategy) or only with it (RSS).
   virtual bool signals_before_move() const noexcept = 0;
   /// Whether the space ahead is sufficient to accelerate with f2 and complete (Section 6.2.1 ii).
@@ -39,10 +42,17 @@ class MergingBase : public LaneChangeStrategy {
   RequestId current_request_ = 0;
   std::optional<Time> intent_since_;
   std::optional<Time> give_up_at_;
+  IntentBoard intents_;                // other vehicles' newest turn signals
+  std::optional<VehicleId> yielding_to_;  // FCFS: the vehicle whose earlier intent we respect now
+  std::optional<Time> retry_at_;       // FCFS: three or more contended; a new intent then
   bool following_f2_ = false;      // Section 6.2.1 ii: accelerating with f2 to complete
 
  private:
   void act(const StrategyInput& in, const Neighbours& n, StrategyOutput& out);
+  /// FCFS before a move: @return true when the ego may go on to start_or_negotiate / negotiate this step.
+  bool arbitrate(const StrategyInput& in, StrategyOutput& out);
+  /// A vehicle moving into the target lane inside the ego's forbidden areas (Section 6.2.2, type 6), if any.
+  const Perceived* intruder(const StrategyInput& in) const;
   void begin_return(const StrategyInput& in, const Neighbours& n, StatusReason why, double speedup,
                     StrategyOutput& out);
 };

@@ -71,6 +71,8 @@ class NewStrategy final : public MergingBase {
                             gap.failed(GapCondition::l1_forbidden) || gap.failed(GapCondition::l2_forbidden);
       if (gap_lost) s.cancel(in.now);
     }
+    // f2's state stream stopped (crashed, frozen, cut off): nothing it might say can be trusted to hold.
+    if (!s.ended() && !seen.stream_fresh) s.abort(in.now);
     if (!s.ended()) s.on_observation(seen, in.now);
     if (auto deadline = s.next_deadline(); deadline && in.now >= *deadline) s.on_deadline(in.now, seen);
     if (!s.ended()) return;
@@ -89,27 +91,45 @@ class NewStrategy final : public MergingBase {
         if (usable) {
           start_move(in, consent ? StatusReason::consented : StatusReason::acquiesced, s.request().request_id, out);
         } else {
-          stage_ = Stage::longitudinal_adjustment;
+          decline(in, StatusReason::gap_lost, out);
         }
         break;
       }
-      case SessionEnd::rejected:
+      case SessionEnd::rejected: {
         ++stats_.rejected;
-        refused_.insert(f2_id);  // the negotiable area becomes forbidden until the next gap
-        stage_ = Stage::longitudinal_adjustment;
+        // The negotiable area becomes forbidden until the next gap -- unless f2 only said it is busy (granted to
+        // another vehicle for now): then it may be asked again. (Found by the spin model: refusing a busy f2
+        // for good shuts the FCFS winner out; docs/protocol.md.)
+        const bool busy = s.response() && s.response()->reason == RejectReason::busy;
+        if (!busy) refused_.insert(f2_id);
+        decline(in, StatusReason::rejected, out);
         break;
+      }
       case SessionEnd::unsafe_silence:
         ++stats_.unsafe_silence;
         refused_.insert(f2_id);
-        stage_ = Stage::longitudinal_adjustment;
+        decline(in, seen.stream_fresh ? StatusReason::f2_accelerated : StatusReason::peer_lost, out);
         break;
       case SessionEnd::cancelled:
+        ++stats_.cancelled;
+        decline(in, StatusReason::gap_lost, out);
+        break;
       case SessionEnd::aborted:
         ++stats_.cancelled;
-        stage_ = Stage::longitudinal_adjustment;
+        refused_.insert(f2_id);  // its stream stopped: it has no negotiable area for us until it is heard again
+        decline(in, StatusReason::peer_lost, out);
         break;
     }
     session_.reset();
+  }
+
+  void end_negotiation(Time now) override {
+    if (session_) {
+      session_->cancel(now);
+      ++stats_.cancelled;
+      session_.reset();
+    }
+    stage_ = Stage::longitudinal_adjustment;
   }
 
  private:
@@ -119,6 +139,12 @@ class NewStrategy final : public MergingBase {
     const GapVerdict v = negotiated_merging_gap(later, setup_.params);
     return !v.failed(GapCondition::invalid_speed) && !v.failed(GapCondition::f2_forbidden) &&
            !v.failed(GapCondition::l1_forbidden) && !v.failed(GapCondition::l2_forbidden);
+  }
+
+  // The negotiation ended without a move: say why (the reason reaches the trace), and go on adjusting.
+  void decline(const StrategyInput& in, StatusReason why, StrategyOutput& out) {
+    stage_ = Stage::longitudinal_adjustment;
+    send_status(in, MergePhase::declined, why, out);
   }
 
   std::optional<RequesterSession> session_;

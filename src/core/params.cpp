@@ -43,6 +43,9 @@ std::optional<std::string> validate(const Params& p) {
       require(positive(p.search_horizon_m), "search_horizon_m", p.search_horizon_m, "must be a positive length"),
       require(non_negative(p.drop_back_speed_delta_mps) && p.drop_back_speed_delta_mps < p.v_max_mps,
               "drop_back_speed_delta_mps", p.drop_back_speed_delta_mps, "must lie in [0, v_max)"),
+      require(p.fcfs_retry.count() > 0, "fcfs_retry_s", to_seconds(p.fcfs_retry), "must be a positive time"),
+      require(std::isfinite(p.evasive_lateral_speedup) && p.evasive_lateral_speedup >= 1.0, "evasive_lateral_speedup",
+              p.evasive_lateral_speedup, "must be at least 1"),
   };
   for (const auto& c : checks) {
     if (c) return c;

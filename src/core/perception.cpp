@@ -53,4 +53,16 @@ bool stream_fresh(const Perceived& v, Time now, const Params& p) noexcept {
   return !v.lost && now - v.state.stamp <= p.state_freshness;
 }
 
+std::optional<Perception> dead_reckoned(const Perception& perceived, Time now, const Params& p) {
+  std::optional<Perception> out;
+  for (const auto& [id, v] : perceived) {
+    if (stream_fresh(v, now, p) || now <= v.state.stamp) continue;
+    if (!out) out = perceived;
+    VehicleState& s = (*out)[id].state;
+    s.position_m += s.speed_mps * to_seconds(now - s.stamp);
+    s.accel_mps2 = 0.0;
+  }
+  return out;
+}
+
 }  // namespace row

@@ -40,12 +40,15 @@ const char* to_string(ViolationKind k) noexcept {
     case ViolationKind::entered_negotiable_area: return "entered_negotiable_area";
     case ViolationKind::entered_granted_area: return "entered_granted_area";
     case ViolationKind::closed_into_forbidden_area: return "closed_into_forbidden_area";
+    case ViolationKind::ignored_priority: return "ignored_priority";
   }
   return "unknown";
 }
 
 void Referee::observe(const Message& m) {
-  if (const auto* r = std::get_if<MergeRequest>(&m)) {
+  if (const auto* i = std::get_if<MergeIntent>(&m)) {
+    intents_[i->vehicle] = *i;
+  } else if (const auto* r = std::get_if<MergeRequest>(&m)) {
     requests_[{r->from, r->request_id}] = r->to;
   } else if (const auto* a = std::get_if<MergeResponse>(&m)) {
     // Only an answer from the addressee counts.
@@ -80,6 +83,19 @@ void Referee::add(Violation v) {
 void Referee::judge_lane_change(Time now, const VehicleState& mover, const std::vector<VehicleState>& states) {
   const Params& p = params_;
   const LaneIndex target = mover.target_lane;
+  // FCFS: the mover's intent (shown now if it showed none) against every earlier one that contends with it, judged
+  // on the states before the move.
+  MergeIntent own{mover.id, mover.lane, target, now, true, now};
+  if (const auto it = intents_.find(mover.id); it != intents_.end() && it->second.active) own.since = it->second.since;
+  const auto before = previous_.find(mover.id);
+  const VehicleState& mover_before = before != previous_.end() ? before->second : mover;
+  for (const auto& [id, other] : intents_) {
+    const auto other_state = previous_.find(id);
+    if (other_state == previous_.end() || !holds_priority(other, other_state->second, own, mover_before)) continue;
+    if (contend(own, mover_before, other, other_state->second, p)) {
+      add({now, mover.id, id, ViolationKind::ignored_priority, "the intent of " + id + " came first"});
+    }
+  }
   const VehicleState* f2 = nullptr;
   const VehicleState* l2 = nullptr;
   for (const auto& o : states) {
@@ -120,6 +136,14 @@ void Referee::judge_move_in_progress(Time now, const VehicleState& mover, const 
     if (!f2 || o.position_m > f2->position_m) f2 = &o;
   }
   if (!f2) return;
+  // An f2 that moved into the lane behind the mover no earlier than the mover's own move came into the mover's
+  // area, not the other way round: its entry is judged as its own lane change.
+  const auto f2_start = move_started_at_.find(f2->id);
+  const auto mover_start = move_started_at_.find(mover.id);
+  if (f2->target_lane != f2->lane && f2_start != move_started_at_.end() && mover_start != move_started_at_.end() &&
+      f2_start->second >= mover_start->second) {
+    return;
+  }
   const bool f2_closing = f2->accel_mps2 > p.accel_tolerance_mps2 && f2->speed_mps > mover.speed_mps;
   const double d = gap_behind(mover, *f2, p);
   const double f = forbidden_f2(mover.speed_mps, f2->speed_mps, p).value_or(0.0);
@@ -130,10 +154,15 @@ void Referee::judge_move_in_progress(Time now, const VehicleState& mover, const 
 
 void Referee::judge(Time now, const std::vector<VehicleState>& states) {
   const Params& p = params_;
-  for (const auto& v : states) {
+  auto move_started = [&](const VehicleState& v) {
     const auto prev = previous_.find(v.id);
-    const bool move_started = v.target_lane != v.lane && (prev == previous_.end() || prev->second.target_lane == prev->second.lane);
-    if (move_started) {
+    return v.target_lane != v.lane && (prev == previous_.end() || prev->second.target_lane == prev->second.lane);
+  };
+  for (const auto& v : states) {  // every start of this step is known before any move is judged
+    if (move_started(v)) move_started_at_[v.id] = now;
+  }
+  for (const auto& v : states) {
+    if (move_started(v)) {
       judge_lane_change(now, v, states);
     } else if (v.target_lane != v.lane) {
       judge_move_in_progress(now, v, states);

@@ -1,22 +1,33 @@
 #include "row/fleet/inproc_run.hpp"
 
+#include <algorithm>
+
 #include "row/sim/world.hpp"
 
 namespace row::fleet {
 
-void run_inproc(const scenario::Plan& plan, const StepSink& sink) {
+std::vector<LostVehicle> run_inproc(const scenario::Plan& plan, const StepSink& sink) {
   sim::World world(plan.params, plan.step);
-  for (const auto& v : plan.vehicles) world.add(v.setup, Rng(v.seed));
+  world.set_channel_faults(plan.channel_faults);
+  for (const auto& v : plan.vehicles) world.add(v.setup, Rng(v.seed), scenario::channel_seed(v.seed));
   StepInbox inbox(plan.step);
   std::vector<Message> initial;
   for (const auto& s : world.states()) inbox.add(s);
   sink(-1, inbox.take(-1));
   world.on_message = [&](const Message& m, Time) { inbox.add(m); };
   const Step last = plan.until / plan.step;
+  std::vector<LostVehicle> lost;
   for (Step k = 0; k < last; ++k) {
     world.step();
+    for (const auto& v : world.vehicles()) {
+      const bool known = std::any_of(lost.begin(), lost.end(), [&](const LostVehicle& l) { return l.id == v->setup().id; });
+      if (v->liveness() != Liveness::alive && !known) {
+        lost.push_back({v->setup().id, k, v->liveness() == Liveness::crashed ? "crashed" : "frozen"});
+      }
+    }
     sink(k, inbox.take(k));
   }
+  return lost;
 }
 
 }  // namespace row::fleet

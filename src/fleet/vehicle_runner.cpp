@@ -1,7 +1,11 @@
 #include "row/fleet/vehicle_runner.hpp"
 
+#include <signal.h>
+
 #include <algorithm>
 #include <chrono>
+
+#include "row/protocol/message_text.hpp"
 
 namespace row::fleet {
 namespace {
@@ -29,7 +33,52 @@ LockstepVehicle::LockstepVehicle(const scenario::Plan& plan, std::size_t index, 
       transport_(transport),
       options_(options),
       vehicle_(plan.vehicles[index].setup, plan.params, Rng(plan.vehicles[index].seed)),
-      inbox_(plan.step) {}
+      inbox_(plan.step) {
+  if (plan.channel_faults.any()) {
+    channel_.emplace(plan.channel_faults, scenario::channel_seed(plan.vehicles[index].seed), plan.step);
+  }
+}
+
+void LockstepVehicle::hear(Step k, Time now, std::vector<Message> arrived, std::vector<Message>& inbox) {
+  // The same order and the same channel as the in-process world's (sim/world.cpp), so runs agree sample for sample.
+  std::sort(arrived.begin(), arrived.end(), canonical_less);
+  std::vector<Message> heard;
+  if (channel_ && k > 0) {  // the initial states (step -1) are known before the run, as in the world
+    for (const auto& m : arrived) channel_->push(m, now);
+    channel_->pop_due(now, heard);
+  } else {
+    heard = std::move(arrived);
+  }
+  for (auto& m : heard) {
+    if (const auto* s = std::get_if<VehicleState>(&m)) {
+      auto& p = perceived_[s->id];
+      p.state = *s;
+      p.lost = false;
+    } else {
+      inbox.push_back(std::move(m));
+    }
+  }
+}
+
+VehicleExit LockstepVehicle::stop_living(const std::atomic<bool>& stop, std::string& why) {
+  if (vehicle_.liveness() == Liveness::crashed) {
+    ::raise(SIGKILL);  // a crash: no goodbye, no flushed history, as a real one
+  }
+  // Frozen: alive and silent. Stay until the run's closing tick, a stop, or no tick for a wait bound.
+  why = "frozen by its fault agent";
+  const Step last = plan_.until / plan_.step;
+  auto seen = latest_tick_ ? latest_tick_->step : 0;
+  auto deadline = Clock::now() + options_.wait_bound;
+  while (Clock::now() < deadline) {
+    if (!pump(stop)) return VehicleExit::interrupted;
+    if (latest_tick_ && static_cast<Step>(latest_tick_->step) >= last) break;
+    if (latest_tick_ && latest_tick_->step != seen) {
+      seen = latest_tick_->step;
+      deadline = Clock::now() + options_.wait_bound;
+    }
+  }
+  return VehicleExit::ok;
+}
 
 void LockstepVehicle::publish(const Message& m, Time now) {
   transport_.publish(m, now);
@@ -101,19 +150,13 @@ VehicleExit LockstepVehicle::run(const std::atomic<bool>& stop, std::string& why
     }
     const Time now = step_time(k, plan_.step);
     std::vector<Message> inbox;
-    for (auto& m : inbox_.take(k - 1)) {
-      if (const auto* s = std::get_if<VehicleState>(&m)) {
-        auto& p = perceived_[s->id];
-        p.state = *s;
-        p.lost = false;
-      } else {
-        inbox.push_back(std::move(m));
-      }
-    }
+    hear(k, now, inbox_.take(k - 1), inbox);
     std::vector<Message> outbox;
     vehicle_.step(now, plan_.step, perceived_, inbox, outbox);
+    if (vehicle_.liveness() != Liveness::alive) return stop_living(stop, why);
     written_ = 0;
     for (const auto& m : outbox) publish(m, now);
+    for (const auto& m : vehicle_.raw_extras()) transport_.backend().write(m);  // past validation, uncounted
     publish(vehicle_.state(), now);
     written_previous = written_;
     transport_.publish(StepReport{self, static_cast<std::uint64_t>(k + 1), written_}, now);
@@ -161,18 +204,18 @@ VehicleExit LockstepVehicle::run_realtime(const std::atomic<bool>& stop, const R
       }
     }
     std::vector<Message> inbox;
+    std::vector<Message> arrived;
     for (auto& m : inbox_.take(k)) {  // everything that has arrived, whatever step it was written in
-      if (const auto* s = std::get_if<VehicleState>(&m)) {
-        auto& p = perceived_[s->id];
-        if (s->stamp >= p.state.stamp) p.state = *s;
-        p.lost = false;
-      } else {
-        inbox.push_back(std::move(m));
-      }
+      const auto* s = std::get_if<VehicleState>(&m);
+      if (s && s->stamp < perceived_[s->id].state.stamp) continue;  // older than what we know
+      arrived.push_back(std::move(m));
     }
+    hear(k, now, std::move(arrived), inbox);
     std::vector<Message> outbox;
     vehicle_.step(now, plan_.step, perceived_, inbox, outbox);
+    if (vehicle_.liveness() != Liveness::alive) return stop_living(stop, why);
     for (const auto& m : outbox) publish(m, now);
+    for (const auto& m : vehicle_.raw_extras()) transport_.backend().write(m);
     publish(vehicle_.state(), now);
   }
   const VehicleExit end = outcome();

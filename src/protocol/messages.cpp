@@ -84,6 +84,7 @@ const char* to_string(MergePhase p) noexcept {
     case MergePhase::completed: return "completed";
     case MergePhase::returned: return "returned";
     case MergePhase::aborted: return "aborted";
+    case MergePhase::declined: return "declined";
   }
   return "unknown";
 }
@@ -101,6 +102,10 @@ const char* to_string(StatusReason r) noexcept {
     case StatusReason::space_ahead_lost: return "space_ahead_lost";
     case StatusReason::gave_up: return "gave_up";
     case StatusReason::lane_reached: return "lane_reached";
+    case StatusReason::rejected: return "rejected";
+    case StatusReason::yielded: return "yielded";
+    case StatusReason::contended: return "contended";
+    case StatusReason::gap_lost: return "gap_lost";
   }
   return "unknown";
 }

@@ -12,7 +12,7 @@ target_include_directories(row_scenario_proto PUBLIC ${_gen})
 target_link_libraries(row_scenario_proto PUBLIC protobuf::libprotobuf)
 set_target_properties(row_scenario_proto PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-add_library(row_scenario STATIC scenario.cpp)
+add_library(row_scenario STATIC scenario.cpp scenario_parts.cpp)
 add_library(row::scenario ALIAS row_scenario)
 target_link_libraries(row_scenario PUBLIC row::sim PRIVATE row_scenario_proto row::transport_base row_transport)
 row_set_warnings(row_scenario)

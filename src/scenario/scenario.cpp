@@ -5,11 +5,13 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
 #include "row/core/areas.hpp"
 #include "row/scenario.pb.h"
+#include "scenario_parts.hpp"
 #include "row/sim/traffic.hpp"
 #include "row/transport/validation.hpp"
 
@@ -78,6 +80,8 @@ bool known_vendor(const std::string& v) {
 }
 
 constexpr LaneIndex kLaneCount = 4;  // L0..L3 (Fig 11); the seam's validation allows the same
+// Positions the seam accepts: a vehicle beyond would have every state refused as out_of_range.
+const double kMaxAbsPosition = transport::ValidationLimits{}.max_abs_position_m;
 
 }  // namespace
 
@@ -147,7 +151,9 @@ PlanOrProblems parse(const std::string& text, const std::string& file, const Ove
     if (!speed_in_range(v.speed_mps, p) || !speed_in_range(v.desired_speed_mps, p)) {
       problem(line, "vehicle '" + v.id + "': speeds must lie in [0, v_max]");
     }
-    if (!std::isfinite(v.position_m)) problem(line, "vehicle '" + v.id + "': position must be finite");
+    if (!(std::abs(v.position_m) <= kMaxAbsPosition)) {
+      problem(line, "vehicle '" + v.id + "': position must be finite, within +-1e7 m");
+    }
     if (v.role == Role::merging &&
         (v.target_lane < 0 || v.target_lane >= kLaneCount || std::abs(v.target_lane - v.lane) != 1)) {
       problem(line, "vehicle '" + v.id + "': target_lane must be a lane next to lane " + std::to_string(v.lane));
@@ -157,6 +163,7 @@ PlanOrProblems parse(const std::string& text, const std::string& file, const Ove
     }
   };
 
+  std::map<std::size_t, std::uint64_t> explicit_seeds;  // placed vehicles with a seed of their own
   for (int i = 0; i < s.vehicles_size(); ++i) {
     const auto& in = s.vehicles(i);
     const int line = line_of(where, s, "vehicles", i);
@@ -170,13 +177,26 @@ PlanOrProblems parse(const std::string& text, const std::string& file, const Ove
       v.role = Role::merging;
       v.strategy = in.merging().strategy() == pb::RSS ? StrategyKind::rss : StrategyKind::new_strategy;
       v.target_lane = in.merging().target_lane();
+      v.responder = responder_of(in.merging().answers().responder());
+      v.consent_probability =
+          in.merging().answers().has_consent_probability() ? in.merging().answers().consent_probability() : 1.0;
+      const double after = in.merging().merge_after_s();
+      if (!(std::isfinite(after) && after >= 0.0 && after <= 86400.0)) {
+        problem(line, "vehicle '" + v.id + "': merge_after_s must lie in [0, 86400]");
+      } else {
+        v.merge_after = from_seconds(after);
+      }
     } else {
       v.role = Role::driving;
       v.responder = responder_of(in.driving().responder());
       v.consent_probability = in.driving().has_consent_probability() ? in.driving().consent_probability() : 1.0;
     }
+    if (in.has_fault()) {
+      if (auto bad = detail::fault_of(in.fault(), plan.params, v.fault)) problem(line, "vehicle '" + v.id + "': " + *bad);
+    }
     check_vehicle(v, line);
     plan.vehicles.push_back(PlannedVehicle{v, "", 0});
+    if (in.has_seed()) explicit_seeds[plan.vehicles.size() - 1] = in.seed();
   }
 
   Rng traffic_rng(plan.seed);
@@ -202,9 +222,17 @@ PlanOrProblems parse(const std::string& text, const std::string& file, const Ove
       problem(line, "traffic sigma must lie in (0, 3)");
       continue;
     }
-    if (!(std::isfinite(spec.from_m) && std::isfinite(spec.to_m) && spec.from_m < spec.to_m &&
-          spec.to_m - spec.from_m <= 1.0e5)) {
-      problem(line, "traffic needs finite from_m < to_m, at most 100 km apart");
+    // Checked before generating: with an infinite speed the first position is infinite and the headways never
+    // move it, so generate_traffic would never end.
+    if (!speed_in_range(spec.speed_mps, p)) {
+      problem(line, "traffic speed_mps must lie in [0, v_max]");
+      continue;
+    }
+    // Within the seam's range, where a spacing of a few metres is far above the doubles' resolution: further out,
+    // x -= spacing may leave x unchanged and generate_traffic would never end.
+    if (!(std::abs(spec.from_m) <= kMaxAbsPosition && std::abs(spec.to_m) <= kMaxAbsPosition &&
+          spec.from_m < spec.to_m && spec.to_m - spec.from_m <= 1.0e5)) {
+      problem(line, "traffic needs from_m < to_m within +-1e7 m, at most 100 km apart");
       continue;
     }
     Rng block = traffic_rng.split();
@@ -217,14 +245,28 @@ PlanOrProblems parse(const std::string& text, const std::string& file, const Ove
   }
   if (overrides.vehicles && plan.vehicles.size() > *overrides.vehicles) plan.vehicles.resize(*overrides.vehicles);
   if (plan.vehicles.empty()) problem(0, "the scenario has no vehicles");
+  for (int i = 0; i < s.channel_faults_size(); ++i) {
+    if (auto bad = detail::channel_fault_of(s.channel_faults(i), plan.channel_faults)) {
+      problem(line_of(where, s, "channel_faults", i), *bad);
+    }
+  }
+  plan.expect = detail::expectations_of(s.expect());
+  for (const auto& id : detail::unknown_ids(plan.expect, plan)) {
+    problem(line_of(where, s, "expect"), "expect names vehicle '" + id + "', which the scenario does not have");
+  }
   if (!problems.empty()) return problems;
 
   for (std::size_t i = 0; i < plan.vehicles.size(); ++i) {
     auto& v = plan.vehicles[i];
-    v.seed = vehicle_seed(plan.seed, i);
+    const auto given = explicit_seeds.find(i);
+    v.seed = given != explicit_seeds.end() ? given->second : vehicle_seed(plan.seed, i);
     v.vendor = plan.vendor == "mixed" ? (i % 2 == 0 ? "cyclonedds" : "fastdds") : plan.vendor;
   }
   return plan;
+}
+
+std::uint64_t channel_seed(std::uint64_t vehicle_seed) noexcept {
+  return scenario::vehicle_seed(vehicle_seed ^ 0xC4A77E1FA017ULL, 0);
 }
 
 PlanOrProblems load(const std::string& path, const Overrides& overrides) {

@@ -1,8 +1,9 @@
 # Transport layers:
-#   row_transport_base   the seam itself (queue, status, QoS table): no vendor code. Adapters link it.
+#   row_transport_base   the seam itself (queue, status, QoS table, validation, channel faults): no vendor code.
+#                        Adapters and the in-process world link it.
 #   row_transport_<v>    one adapter per vendor, in its own folder, built when ROW_WITH_<V> is ON.
 #   row_transport        the factory, the in-process backend, validation and the Transport facade. Links the adapters.
-add_library(row_transport_base STATIC status.cpp incoming_queue.cpp qos.cpp)
+add_library(row_transport_base STATIC status.cpp incoming_queue.cpp qos.cpp validation.cpp channel_faults.cpp)
 add_library(row::transport_base ALIAS row_transport_base)
 target_include_directories(row_transport_base PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
@@ -20,7 +21,7 @@ function(row_embed_file out input ns symbol)
   configure_file(${PROJECT_SOURCE_DIR}/cmake/embed_file.cpp.in ${out} @ONLY)
 endfunction()
 
-add_library(row_transport STATIC backend_factory.cpp inproc.cpp validation.cpp transport.cpp)
+add_library(row_transport STATIC backend_factory.cpp inproc.cpp transport.cpp)
 add_library(row::transport ALIAS row_transport)
 target_link_libraries(row_transport PUBLIC row::transport_base)
 target_include_directories(row_transport PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

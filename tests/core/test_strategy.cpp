@@ -30,8 +30,11 @@ VehicleState vehicle(const char* id, LaneIndex lane, double position, Time stamp
 
 class StrategyTest : public ::testing::Test {
  protected:
+  // The new strategy's first step only shows the turn signal (FCFS: the intent is heard before any move it
+  // claims); make() takes that step 0.1 s before the test's time 0, on an empty road.
   void make(StrategyKind kind) {
     strategy_ = make_strategy(StrategySetup{kind, "ego", 1, 2, params_});
+    if (kind == StrategyKind::new_strategy) signal_ = step(milliseconds{-100});
   }
   // A scene with l2 `gap_l2` ahead of the ego's front and f2 `gap_f2` behind its rear.
   void scene(double gap_l2, double gap_f2, Time stamp, double f2_accel = 0.0) {
@@ -60,6 +63,7 @@ class StrategyTest : public ::testing::Test {
 
   Params params_;
   std::unique_ptr<LaneChangeStrategy> strategy_;
+  StrategyOutput signal_;
   VehicleState ego_ = vehicle("ego", 1, 0.0, {});
   Perception perceived_;
 };
@@ -75,7 +79,20 @@ TEST_F(StrategyTest, NewStrategyMergesDirectlyWhenEq2Holds) {
   EXPECT_EQ(status[0].phase, MergePhase::started);
   EXPECT_EQ(status[0].reason, StatusReason::direct_gap);
   EXPECT_TRUE(sent<MergeRequest>(out).empty());
-  ASSERT_EQ(sent<MergeIntent>(out).size(), 1U);  // the turn signal comes on first
+  ASSERT_EQ(sent<MergeIntent>(signal_).size(), 1U);  // the turn signal came on a step before
+  EXPECT_TRUE(sent<MergeIntent>(out).empty());
+}
+
+TEST_F(StrategyTest, TheFirstStepOnlyShowsTheTurnSignal) {
+  strategy_ = make_strategy(StrategySetup{StrategyKind::new_strategy, "ego", 1, 2, params_});
+  scene(50.0, 120.0, {});  // Eq 2 holds: a direct merge, but not before the intent has been heard
+  const auto first = step({});
+  EXPECT_EQ(first.lateral, LateralCommand::keep);
+  ASSERT_EQ(sent<MergeIntent>(first).size(), 1U);
+  EXPECT_EQ(sent<MergeIntent>(first)[0].since, Time{});
+  EXPECT_TRUE(sent<MergeStatus>(first).empty());
+  scene(50.0, 120.0, milliseconds{100});
+  EXPECT_EQ(step(milliseconds{100}).lateral, LateralCommand::start);
 }
 
 TEST_F(StrategyTest, NewStrategyAsksF2WhenOnlyEq3Holds) {
@@ -158,13 +175,27 @@ TEST_F(StrategyTest, SilenceFromAStaleF2IsNeverAcquiescence) {
   make(StrategyKind::new_strategy);
   scene(50.0, 50.0, {});
   step({});
-  // f2's state stops at t = 0: by the end of the window it is 3 s old (freshness 0.5 s).
+  // f2's state stops at t = 0 (freshness 0.5 s): at 0.5 s it is still fresh, at 0.6 s it is stale and the session
+  // is aborted at once, with the reason on the wire; nothing is ever taken as acquiescence.
   for (int k = 1; k <= 30; ++k) {
     perceived_["l2"].state.stamp = milliseconds{100 * k};
-    EXPECT_EQ(step(milliseconds{100 * k}).lateral, LateralCommand::keep) << "step " << k;
+    const auto out = step(milliseconds{100 * k});
+    EXPECT_EQ(out.lateral, LateralCommand::keep) << "step " << k;
+    const auto statuses = sent<MergeStatus>(out);
+    if (k < 6) {
+      EXPECT_EQ(strategy_->stage(), Stage::negotiation) << "step " << k;
+      EXPECT_TRUE(statuses.empty()) << "step " << k;
+    }
+    if (k == 6) {
+      ASSERT_EQ(statuses.size(), 1U);
+      EXPECT_EQ(statuses[0].phase, MergePhase::declined);
+      EXPECT_EQ(statuses[0].reason, StatusReason::peer_lost);
+    }
   }
   EXPECT_EQ(strategy_->stage(), Stage::longitudinal_adjustment);
-  EXPECT_EQ(strategy_->stats().unsafe_silence, 1U);
+  EXPECT_EQ(strategy_->stats().acquiesced, 0U);
+  EXPECT_EQ(strategy_->stats().unsafe_silence, 0U);
+  EXPECT_EQ(strategy_->stats().cancelled, 1U);
 }
 
 TEST_F(StrategyTest, ImplicitRejectWhenF2AcceleratesDuringTheWindow) {

@@ -8,6 +8,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "row/experiment/failure.hpp"
 #include "row/experiment/lane_change.hpp"
 #include "row/experiment/report.hpp"
 #include "row/experiment/runner.hpp"
@@ -159,6 +160,90 @@ TEST(Report, ComparisonFindsTheRssCrossing) {
   EXPECT_NE(md.find("about 1150 veh/h"), std::string::npos) << md;
   EXPECT_NE(md.find("p = 0.25: 50.0 s"), std::string::npos) << md;
   EXPECT_NE(md.find("Table 2"), std::string::npos);
+}
+
+TEST(Table2, SharesOfTheTrialsThatMergedAndNoMergeApart) {
+  using sim::FailureState;
+  const std::vector<FailureOutcome> o{{FailureState::completed, 10}, {FailureState::completed, 11},
+                                      {FailureState::returned, 12},  {FailureState::collision, 13},
+                                      {FailureState::no_merge, 300}};
+  const Table2Row r = table2_row("new", 600, o);
+  EXPECT_EQ(r.trials, 5U);
+  EXPECT_EQ(r.no_merge, 1U);
+  EXPECT_NEAR(r.state1_share, 0.5, kTol);
+  EXPECT_NEAR(r.state2_share, 0.25, kTol);
+  EXPECT_NEAR(r.state3_share, 0.25, kTol);
+  const Table2Row none = table2_row("rss", 1200, {{FailureState::no_merge, 300}});
+  EXPECT_EQ(none.state1_share + none.state2_share + none.state3_share, 0.0);
+}
+
+TEST(Table2, CsvRoundTripAndComparisonBesideThePaper) {
+  const std::vector<Table2Row> rows{{"new", 600, 100, 0.9, 0.1, 0.0, 2}, {"rss", 1200, 100, 0.5, 0.49, 0.01, 40}};
+  const std::string text = to_csv(rows);
+  EXPECT_EQ(text, std::string(table2_header) + "\nnew,600,100,0.9000,0.1000,0.0000,2\nrss,1200,100,0.5000,0.4900,"
+                                               "0.0100,40\n");
+  const auto parsed = std::get<std::vector<Table2Row>>(parse_table2_csv(text));
+  ASSERT_EQ(parsed.size(), 2U);
+  EXPECT_EQ(parsed[1].no_merge, 40U);
+  EXPECT_NEAR(parsed[1].state3_share, 0.01, kTol);
+  EXPECT_TRUE(std::holds_alternative<std::string>(
+      parse_table2_csv(std::string(table2_header) + "\nnew,600,10,1,0,0,11\n")));  // no_merge > trials
+  const std::string md = comparison_markdown({}, {}, rows);
+  EXPECT_NE(md.find("600 veh/h, new: State 1 92.28 %, State 2 7.72 %, State 3 0 % | State 1 90.00 %, State 2 "
+                    "10.00 %, State 3 0.00 % (of 98 trials that merged; 2 of 100 never started a move) | yes"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("1200 veh/h, RSS: State 1 54.32 %, State 2 45.62 %, State 3 0.06 % | State 1 50.00 %"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("600 veh/h, RSS: State 1 72.14 %, State 2 27.86 %, State 3 0 % | not run"), std::string::npos);
+  EXPECT_NE(table2_text(rows).find("92.28"), std::string::npos);
+}
+
+TEST(Table2, KeysPairTheStrategiesAndDifferFromFig9) {
+  const auto points = table2_points();
+  ASSERT_EQ(points.size(), 4U);
+  EXPECT_EQ(failure_point_key(points[0]), failure_point_key(points[1]));  // 600: new and rss, same trials
+  EXPECT_NE(failure_point_key(points[0]), failure_point_key(points[2]));
+  for (const auto& arm : paper_arms()) {
+    for (const auto& p : points) EXPECT_NE(failure_point_key(p), point_key({arm, p.flow_veh_h}));
+  }
+  const sim::FailureTrialSetup a = failure_setup({}, points[0], 99), b = failure_setup({}, points[1], 99);
+  EXPECT_EQ(a.f2_speed_mps, b.f2_speed_mps);
+  EXPECT_EQ(b.strategy, StrategyKind::rss);
+}
+
+TEST(Table2, SameResultsOnOneAndTwoThreads) {
+  sim::FailureTrialSetup base;
+  base.time_cap = std::chrono::seconds{60};
+  const std::vector<FailurePoint> points{{StrategyKind::new_strategy, 1200}, {StrategyKind::rss, 600}};
+  RunnerOptions one{1, 3, nullptr, {}}, two{2, 3, nullptr, {}};
+  const auto a = run_failures(base, points, 6, one);
+  const auto b = run_failures(base, points, 6, two);
+  ASSERT_EQ(a.outcomes.size(), 12U);
+  for (std::size_t i = 0; i < a.outcomes.size(); ++i) {
+    EXPECT_EQ(a.outcomes[i].state, b.outcomes[i].state) << i;
+    EXPECT_EQ(a.outcomes[i].time_s, b.outcomes[i].time_s) << i;
+  }
+}
+
+TEST(Loss, SetupDropsEveryTopicAndLossZeroIsFig9) {
+  const LossPoint p{{StrategyKind::new_strategy, 0.5}, 1200, 0.2};
+  const sim::MergeTrialSetup s = loss_setup({}, p);
+  for (const auto& t : s.channel_faults.topics) EXPECT_EQ(t.drop, 0.2);
+  EXPECT_EQ(s.consent_probability, 0.5);
+  const std::vector<LossRow> rows{{"rss", 0.05, 10, 0.7, 1, 123.4}};
+  const auto parsed = std::get<std::vector<LossRow>>(parse_loss_csv(to_csv(rows)));
+  ASSERT_EQ(parsed.size(), 1U);
+  EXPECT_NEAR(parsed[0].loss, 0.05, kTol);
+  EXPECT_EQ(parsed[0].collisions, 1U);
+  // Loss 0 runs exactly the Fig 9 trials of the arm at that flow.
+  sim::MergeTrialSetup base;
+  base.time_cap = std::chrono::seconds{60};
+  RunnerOptions options{1, 4, nullptr, {}};
+  const auto lossy = run_loss(base, {{{StrategyKind::new_strategy, 0.5}, 1200, 0.0}}, 3, options);
+  const auto fig9 = run_lane_change(base, {{{StrategyKind::new_strategy, 0.5}, 1200}}, 3, options);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(lossy.outcomes[i].time_s, fig9.outcomes[i].time_s);
 }
 
 TEST(LaneChange, PointKeysAreDistinct) {

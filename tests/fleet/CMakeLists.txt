@@ -9,7 +9,8 @@ row_set_warnings(test_fleet_processes)
 function(row_add_fleet_test vendor domain)
   add_test(NAME fleet_processes.${vendor}
            COMMAND ${PROJECT_SOURCE_DIR}/scripts/netns-run $<TARGET_FILE:test_fleet_processes>
-                   --row=$<TARGET_FILE:row> --vendor=${vendor} --domain=${domain} ${ARGN})
+                   --row=$<TARGET_FILE:row> --vendor=${vendor} --domain=${domain}
+                   --scenarios=${PROJECT_SOURCE_DIR}/scenarios ${ARGN})
   set_tests_properties(fleet_processes.${vendor} PROPERTIES LABELS "transport;fleet;${vendor}" TIMEOUT 400
                        RESOURCE_LOCK dds)
 endfunction()

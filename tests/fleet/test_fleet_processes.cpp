@@ -23,6 +23,7 @@ namespace {
 struct Options {
   std::string row;
   std::string vendor = "cyclonedds";
+  std::string scenarios = "scenarios";
   int domain = 70;
 } g_options;
 
@@ -131,49 +132,76 @@ TEST(FleetProcesses, TwentyOneProcessesRunOneHundredSteps) {
   EXPECT_NE(out.find("Collisions: none"), std::string::npos) << out;
 }
 
-TEST(FleetProcesses, AKilledVehicleIsReportedAndEverythingIsEnded) {
-  Fleet fleet({"--vendor=" + g_options.vendor, "--until=600"});
+pid_t vehicle_with_index(const std::vector<pid_t>& kids, int index) {
+  for (pid_t k : kids) {
+    if (cmdline(k).find("--index=" + std::to_string(index) + " ") != std::string::npos) return k;
+  }
+  return -1;
+}
+
+// A vehicle killed mid-run is lost: the fleet names it, goes on without it to the end, and ends everything.
+TEST(FleetProcesses, AKilledVehicleIsLostAndTheRunGoesOn) {
+  Fleet fleet({"--vendor=" + g_options.vendor, "--until=30"});
   ASSERT_GT(fleet.pid(), 0);
   const auto kids = fleet.await_vehicles(21, seconds{20});
   ASSERT_EQ(kids.size(), 21U);
   std::this_thread::sleep_for(seconds{2});  // mid-run
-  pid_t victim = -1;
-  std::string victim_name;
-  for (pid_t k : kids) {
-    const std::string cmd = cmdline(k);
-    if (cmd.find("--index=5 ") != std::string::npos) {
-      victim = k;
-      victim_name = cmd;
-    }
-  }
+  const pid_t victim = vehicle_with_index(kids, 5);
   ASSERT_GT(victim, 0) << "no vehicle with --index=5";
   ASSERT_EQ(::kill(victim, SIGKILL), 0);
-  const int code = fleet.wait(seconds{40});
+  const int code = fleet.wait(seconds{90});
   const std::string out = fleet.output();
-  EXPECT_EQ(code, 3) << out;
+  EXPECT_EQ(code, 3) << out;  // a vehicle the scenario did not expect to lose
   EXPECT_NE(out.find("(pid " + std::to_string(victim) + ") was killed by signal"), std::string::npos) << out;
-  EXPECT_NE(out.find("ENDED EARLY"), std::string::npos) << out;
+  EXPECT_NE(out.find("lost t3 at step"), std::string::npos) << out;  // index 5 is t3
+  EXPECT_NE(out.find("Run: completed after 300 steps"), std::string::npos) << out;
   for (pid_t k : kids) EXPECT_FALSE(alive(k)) << "vehicle process " << k << " outlived the fleet";
 }
 
-TEST(FleetProcesses, AFrozenVehicleIsNamedAndTheFleetEndsCleanly) {
-  Fleet fleet({"--vendor=" + g_options.vendor, "--until=600", "--step-bound=3"});
+// A vehicle stopped mid-run (SIGSTOP) is lost after the loss bound; the run goes on and the stopped process is
+// ended with the rest.
+TEST(FleetProcesses, AFrozenVehicleIsLostAndTheFleetEndsCleanly) {
+  Fleet fleet({"--vendor=" + g_options.vendor, "--until=30", "--loss-bound=2"});
   ASSERT_GT(fleet.pid(), 0);
   const auto kids = fleet.await_vehicles(21, seconds{20});
   ASSERT_EQ(kids.size(), 21U);
   std::this_thread::sleep_for(seconds{2});
-  pid_t frozen = -1;
-  for (pid_t k : kids) {
-    if (cmdline(k).find("--index=7 ") != std::string::npos) frozen = k;
-  }
+  const pid_t frozen = vehicle_with_index(kids, 7);
   ASSERT_GT(frozen, 0);
   ASSERT_EQ(::kill(frozen, SIGSTOP), 0);
-  const int code = fleet.wait(seconds{40});
+  const int code = fleet.wait(seconds{90});
   const std::string out = fleet.output();
   EXPECT_EQ(code, 3) << out;
-  EXPECT_NE(out.find("no report within 3000 ms from t5"), std::string::npos) << out;  // index 7 is t5
+  EXPECT_NE(out.find("lost t5 at step"), std::string::npos) << out;  // index 7 is t5
+  EXPECT_NE(out.find("no report within 2000 ms"), std::string::npos) << out;
+  EXPECT_NE(out.find("Run: completed after 300 steps"), std::string::npos) << out;
   for (pid_t k : kids) EXPECT_FALSE(alive(k)) << "vehicle process " << k << " outlived the fleet";
 }
+
+// Issue 5: killing or freezing f2 during the feedback window never leads to a merge into its negotiable area; the
+// ego stays in its lane and the reason (declined, peer_lost) is in the trace. Real time, so that the 3 s window is
+// 3 s on the wall clock (scenarios/kill-f2-in-window.textproto).
+void break_f2_in_the_window(int signal) {
+  Fleet fleet({g_options.scenarios + "/kill-f2-in-window.textproto", "--vendor=" + g_options.vendor});
+  ASSERT_GT(fleet.pid(), 0);
+  const auto kids = fleet.await_vehicles(2, seconds{20});
+  ASSERT_EQ(kids.size(), 2U);
+  // Run time 0 is two seconds after the fleet opened its transport; the request goes out at 0.1 s, the window
+  // closes at 3.1 s: 3.5 s after the processes appear is about 1.2 s into the window.
+  std::this_thread::sleep_for(milliseconds{3500});
+  const pid_t f2 = vehicle_with_index(kids, 1);
+  ASSERT_GT(f2, 0);
+  ASSERT_EQ(::kill(f2, signal), 0);
+  const int code = fleet.wait(seconds{60});
+  const std::string out = fleet.output();
+  EXPECT_NE(out.find("Expectations of the scenario: all met"), std::string::npos) << out;
+  EXPECT_EQ(out.find("ego        new      completed"), std::string::npos) << out;
+  EXPECT_TRUE(code == 0 || code == 3) << out;
+  for (pid_t k : kids) EXPECT_FALSE(alive(k)) << "vehicle process " << k << " outlived the fleet";
+}
+
+TEST(FleetProcesses, KillingF2InTheFeedbackWindowNeverLetsTheEgoIn) { break_f2_in_the_window(SIGKILL); }
+TEST(FleetProcesses, FreezingF2InTheFeedbackWindowNeverLetsTheEgoIn) { break_f2_in_the_window(SIGSTOP); }
 
 TEST(FleetProcesses, CtrlCEndsEveryProcess) {
   Fleet fleet({"--vendor=" + g_options.vendor, "--until=600"});
@@ -196,6 +224,7 @@ int main(int argc, char** argv) {
     if (a.rfind("--row=", 0) == 0) g_options.row = a.substr(6);
     if (a.rfind("--vendor=", 0) == 0) g_options.vendor = a.substr(9);
     if (a.rfind("--domain=", 0) == 0) g_options.domain = std::stoi(a.substr(9));
+    if (a.rfind("--scenarios=", 0) == 0) g_options.scenarios = a.substr(12);
   }
   return RUN_ALL_TESTS();
 }

@@ -2,7 +2,7 @@ row_add_test(test_scenario test_scenario.cpp LIBS row::scenario)
 # Every shipped scenario passes `row scenario check`.
 file(GLOB _scenarios ${PROJECT_SOURCE_DIR}/scenarios/*.textproto)
 foreach(s IN LISTS _scenarios)
-  get_filename_component(_name ${s} NAME_WE)
+  get_filename_component(_name ${s} NAME_WLE)
   add_test(NAME scenario.check.${_name} COMMAND row scenario check ${s})
   set_tests_properties(scenario.check.${_name} PROPERTIES LABELS core)
 endforeach()

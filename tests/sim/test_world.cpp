@@ -69,17 +69,18 @@ TEST(World, MessagesArriveOneStepLaterAndNotAtTheSender) {
   world.on_message = [&](const Message& m, Time t) {
     if (!std::holds_alternative<VehicleState>(m)) log.emplace_back(t, m);
   };
-  world.step();  // t = 0: the ego signals and asks
-  world.step();  // t = 0.1: f2 (rational) hears the request and consents
-  world.step();  // t = 0.2: the ego hears the consent and starts
+  world.step();  // t = 0: the ego signals
+  world.step();  // t = 0.1: the ego asks
+  world.step();  // t = 0.2: f2 (rational) hears the request and consents
+  world.step();  // t = 0.3: the ego hears the consent and starts
   std::vector<std::pair<Time, Topic>> seen;
   for (const auto& [t, m] : log) seen.emplace_back(t, topic_of(m));
   const std::vector<std::pair<Time, Topic>> expected{{Time{0}, Topic::merge_intent},
-                                                     {Time{0}, Topic::merge_request},
-                                                     {milliseconds{100}, Topic::merge_response},
-                                                     {milliseconds{200}, Topic::merge_status}};
+                                                     {milliseconds{100}, Topic::merge_request},
+                                                     {milliseconds{200}, Topic::merge_response},
+                                                     {milliseconds{300}, Topic::merge_status}};
   EXPECT_EQ(seen, expected);
-  EXPECT_EQ(world.now(), milliseconds{300});
+  EXPECT_EQ(world.now(), milliseconds{400});
   EXPECT_EQ(world.find("ego")->state().target_lane, 2);
 }
 

@@ -30,3 +30,13 @@ if(ROW_WITH_CYCLONEDDS AND ROW_WITH_FASTDDS)
   row_add_conformance(fastdds_with_cyclonedds_peer fastdds 65 --peer-vendor=cyclonedds
                       --gtest_filter=*Negotiation*:*Killed*)
 endif()
+
+# Real packet loss: two network namespaces of the test's own joined by a veth pair, nftables dropping 0 / 20 / 50 %
+# of the UDP packets into one of them; a transport_probe negotiation across them must still complete
+# (docs/faults-network.md). Needs root (skipped otherwise); makes its own namespaces, so no scripts/netns-run.
+if(ROW_WITH_CYCLONEDDS)
+  add_test(NAME transport_packet_loss.cyclonedds
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packet_loss.sh $<TARGET_FILE:transport_probe> 140 0 20 50)
+  set_tests_properties(transport_packet_loss.cyclonedds PROPERTIES LABELS "transport;cyclonedds" TIMEOUT 300
+                       RESOURCE_LOCK dds SKIP_RETURN_CODE 77)
+endif()

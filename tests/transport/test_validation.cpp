@@ -97,7 +97,13 @@ TEST(Validate, NegotiationMessages) {
   st.vehicle = "a";
   st.stamp = kNow;
   EXPECT_FALSE(validate(st, kNow, kLimits));
-  st.phase = static_cast<MergePhase>(4);
+  st.phase = last_merge_phase;
+  st.reason = last_status_reason;
+  EXPECT_FALSE(validate(st, kNow, kLimits));
+  st.phase = static_cast<MergePhase>(static_cast<int>(last_merge_phase) + 1);
+  EXPECT_EQ(validate(st, kNow, kLimits), Refusal::unknown_enum);
+  st.phase = MergePhase::declined;
+  st.reason = static_cast<StatusReason>(static_cast<int>(last_status_reason) + 1);
   EXPECT_EQ(validate(st, kNow, kLimits), Refusal::unknown_enum);
 }
 

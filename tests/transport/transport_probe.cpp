@@ -4,7 +4,8 @@
 //   requester  publishes state, asks --peer once, and exits 0 when the negotiation ends consented (1 otherwise);
 //   pinger     waits for --peer (a responder), then sends --count requests one after the other and prints the
 //              round trip request -> response (min, p50, p90, p99, max in microseconds). docs/transport.md quotes it.
-// It stamps with the host's monotonic clock, as the suite does.
+// It stamps with the host's monotonic clock, as the suite does. --vendor-config=FILE gives the backend a vendor XML
+// of the caller's own (tests/transport/packet_loss.sh: a veth interface between two network namespaces).
 #include <algorithm>
 #include <csignal>
 #include <cstdio>
@@ -99,6 +100,7 @@ int main(int argc, char** argv) {
   transport::BackendConfig config;
   config.domain_id = domain;
   config.participant_name = id;
+  config.vendor_config_file = arg(argc, argv, "--vendor-config", "");  // empty: the shipped loopback-only default
   auto opened = transport::Transport::open(vendor, config);
   if (auto* e = std::get_if<transport::Error>(&opened)) {
     std::fprintf(stderr, "probe: %s\n", e->message.c_str());

@@ -42,6 +42,12 @@ struct Params {
   /// When no gap within the horizon fits, the merging vehicle drops back this much slower than the target lane so
   /// that new gaps come alongside.
   double drop_back_speed_delta_mps = 3.0;
+  /// FCFS (Section 6.1): when three or more vehicles want one area, each gives up for now and shows a new intent
+  /// after (1 + its rank) times this.
+  Duration fcfs_retry = std::chrono::seconds{2};
+  /// Section 6.2.2 ii: a return "with the largest possible lateral acceleration" runs this many times faster than a
+  /// normal lateral move (2: the whole move in half the time, a lateral acceleration four times as large).
+  double evasive_lateral_speedup = 2.0;
 };
 
 /// @brief Checks every value: finite, positive where it must be, a_min_brake <= a_max_brake, ...

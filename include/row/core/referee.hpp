@@ -13,7 +13,9 @@
 /// - entered_granted_area: a follower that granted its negotiable area accelerates, faster than the grantee, while
 ///   the grantee is within it (Section 6.2.1);
 /// - closed_into_forbidden_area: a follower accelerates, faster than its leader, while inside the leader's
-///   forbidden area (Eq 1-1).
+///   forbidden area (Eq 1-1);
+/// - ignored_priority: a lateral move started while another vehicle's earlier intent contended for the same area
+///   (FCFS, Section 6.1.3; row/core/fcfs.hpp).
 
 #include <map>
 #include <optional>
@@ -21,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "row/core/fcfs.hpp"
 #include "row/core/params.hpp"
 #include "row/protocol/messages.hpp"
 
@@ -42,6 +45,7 @@ enum class ViolationKind : std::uint8_t {
   entered_negotiable_area,
   entered_granted_area,
   closed_into_forbidden_area,
+  ignored_priority,
 };
 const char* to_string(ViolationKind k) noexcept;
 
@@ -63,7 +67,7 @@ class Referee {
  public:
   explicit Referee(const Params& params) : params_(params) {}
 
-  /// Feeds a negotiation message (requests, responses, status); other messages are ignored.
+  /// Feeds a negotiation message (intents, requests, responses, status); other messages are ignored.
   void observe(const Message& m);
   /// @brief Judges the states of all vehicles at `now` (after the messages of the step were observed).
   void judge(Time now, const std::vector<VehicleState>& states);
@@ -82,6 +86,8 @@ class Referee {
   std::map<VehicleId, VehicleId> granted_;                     // responder -> grantee (explicit or silent)
   std::set<std::pair<VehicleId, RequestId>> rejected_;         // requests their addressee rejected explicitly
   std::map<VehicleId, MergeStatus> started_;                   // newest started status per vehicle
+  std::map<VehicleId, MergeIntent> intents_;                   // newest intent per vehicle
+  std::map<VehicleId, Time> move_started_at_;                  // when each vehicle's newest lateral move began
   std::set<std::pair<VehicleId, VehicleId>> collided_;         // pairs already reported
   std::set<std::tuple<VehicleId, VehicleId, ViolationKind>> reported_;
   std::vector<Violation> violations_;

@@ -15,6 +15,7 @@
 #include "row/core/perception.hpp"
 #include "row/core/random.hpp"
 #include "row/core/strategy.hpp"
+#include "row/faults/fault_agent.hpp"
 #include "row/protocol/responder.hpp"
 
 namespace row {
@@ -34,15 +35,20 @@ struct VehicleSetup {
   // merging
   StrategyKind strategy = StrategyKind::new_strategy;
   LaneIndex target_lane = 0;
-  // driving
+  Time merge_after{};  ///< the wish to change lanes starts here; before, the vehicle drives on in its lane
+  // how it answers requests for its negotiable area (a merging vehicle answers too: Fig 11 types 4 and 5)
   ResponderKind responder = ResponderKind::rational;
   double consent_probability = 1.0;  ///< for probabilistic and human responders
+  FaultSetup fault;                  ///< a fault-injection agent bending this vehicle's behaviour (docs/faults.md)
 };
 
 class Vehicle {
  public:
   /// @param rng this vehicle's own stream (responder draws); split it from the run's seed.
   Vehicle(const VehicleSetup& setup, const Params& params, Rng rng);
+  ~Vehicle();
+  Vehicle(Vehicle&&) noexcept;
+  Vehicle& operator=(Vehicle&&) noexcept;
 
   /// @brief Advances one step. See the file comment. Allocates for the outbox.
   void step(Time now, Duration dt, const Perception& perceived, const std::vector<Message>& inbox,
@@ -54,13 +60,20 @@ class Vehicle {
   /// The merging strategy, or null for a driving vehicle.
   const LaneChangeStrategy* strategy() const noexcept { return strategy_.get(); }
   LaneChangeStrategy* strategy() noexcept { return strategy_.get(); }
-  /// The responder endpoint, or null for a merging vehicle.
+  /// The responder endpoint (every vehicle has one).
   const ResponderEndpoint* responder() const noexcept { return responder_.get(); }
+  /// Alive, or crashed / frozen by its fault agent: then step() does nothing and the runner stops publishing.
+  Liveness liveness() const noexcept { return fault_ ? fault_->liveness() : Liveness::alive; }
+  /// Samples the fault agent wrote this step past the writer's validation (malformed on purpose).
+  const std::vector<Message>& raw_extras() const noexcept { return raw_extras_; }
 
  private:
   double driving_acceleration(Time now, const Perception& perceived);
   void answer_requests(Time now, const Perception& perceived, const std::vector<Message>& inbox,
                        std::vector<Message>& outbox);
+  double merging_acceleration(Time now, Duration dt, const Perception& perceived, const std::vector<Message>& inbox,
+                              std::vector<Message>& outbox);
+  double grant_limit(const Perception& perceived, double a) const;
 
   VehicleSetup setup_;
   Params params_;
@@ -70,6 +83,9 @@ class Vehicle {
   double return_speedup_ = 1.0;
   std::unique_ptr<LaneChangeStrategy> strategy_;
   std::unique_ptr<ResponderEndpoint> responder_;
+  std::unique_ptr<FaultAgent> fault_;
+  std::vector<Message> raw_extras_;
+  std::vector<MergeIntent> heard_intents_;  // before merge_after: kept for the strategy's first step
   // A silent answer shows in the motion for the length of the feedback window.
   std::optional<Answer> shown_answer_;
   Time shown_until_{};

@@ -18,8 +18,13 @@ class ClockMaster {
   /// @param vehicles every vehicle of the run; @param last the number of steps (ticks 0 .. last-1).
   ClockMaster(std::vector<VehicleId> vehicles, Duration step, Step last);
 
-  /// Feeds one report (duplicates and reports of unknown vehicles are ignored).
+  /// Feeds one report (duplicates and reports of unknown or dropped vehicles are ignored).
   void on_report(const StepReport& report);
+  /// The run goes on without `vehicle` (it exited, or stopped reporting): from the awaited step on, nobody waits
+  /// for its reports. What it reported before stays counted.
+  void drop(const VehicleId& vehicle);
+  /// The vehicles still in the run.
+  const std::set<VehicleId>& vehicles() const noexcept { return vehicles_; }
 
   /// @return the next tick when every vehicle has reported the step before it (for tick 0: every vehicle is
   /// ready); each tick is returned once. Its expected_samples is the sum of what the vehicles wrote in that step
@@ -43,6 +48,10 @@ class ClockMaster {
   // reports[word] = vehicle -> samples written (word 0: ready; word k+1: finished step k)
   std::map<std::uint64_t, std::map<VehicleId, std::uint32_t>> reports_;
   std::map<Step, std::uint32_t> totals_;
+  std::uint32_t initial_ = 0;  // initial states: one per vehicle of the run, dropped or not
+
+  bool complete(std::uint64_t word) const;  // every vehicle still in the run has reported `word`
+  void total(std::uint64_t word);           // sums a complete word's samples into totals_
 };
 
 }  // namespace row::fleet

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "row/fleet/lockstep.hpp"
+#include "row/fleet/run_judge.hpp"
 #include "row/scenario/scenario.hpp"
 
 namespace row::fleet {
@@ -16,6 +17,7 @@ namespace row::fleet {
 using StepSink = std::function<void(Step, const std::vector<Message>&)>;
 
 /// @brief Runs `plan` to its end in the in-process world. Deterministic.
-void run_inproc(const scenario::Plan& plan, const StepSink& sink);
+/// @return the vehicles their fault agents crashed or froze, with the step they stopped at (as a fleet loses them).
+std::vector<LostVehicle> run_inproc(const scenario::Plan& plan, const StepSink& sink);
 
 }  // namespace row::fleet

@@ -10,6 +10,7 @@
 #include "row/core/vehicle.hpp"
 #include "row/fleet/lockstep.hpp"
 #include "row/scenario/scenario.hpp"
+#include "row/transport/channel_faults.hpp"
 #include "row/transport/transport.hpp"
 
 namespace row::fleet {
@@ -60,6 +61,10 @@ class LockstepVehicle {
 
  private:
   bool pump(const std::atomic<bool>& stop);  // waits for and files incoming samples; false on stop
+  /// Files the samples of the previous step into perception and `inbox`, through the faulty channel if any.
+  void hear(Step k, Time now, std::vector<Message> arrived, std::vector<Message>& inbox);
+  /// The fault agent crashed or froze the vehicle: carry it out. @return the exit for a freeze.
+  VehicleExit stop_living(const std::atomic<bool>& stop, std::string& why);
   VehicleExit outcome() const;
   void publish(const Message& m, Time now);
 
@@ -73,6 +78,7 @@ class LockstepVehicle {
   std::optional<ClockTick> latest_tick_;
   std::uint32_t written_ = 0;  // samples written in the current step
   std::vector<transport::Incoming> scratch_;
+  std::optional<transport::FaultyChannel> channel_;  // the scenario's channel faults, at this vehicle's seam
 };
 
 }  // namespace row::fleet

@@ -78,7 +78,10 @@ struct MergeResponse {
   Time sent_at{};
 };
 
-enum class MergePhase : std::uint8_t { started = 0, completed = 1, returned = 2, aborted = 3 };
+/// What a merging vehicle reports. `declined` ends a negotiation without a move: the vehicle stays in its lane and
+/// goes on adjusting (the reason says why); `aborted` ends the lane change itself.
+enum class MergePhase : std::uint8_t { started = 0, completed = 1, returned = 2, aborted = 3, declined = 4 };
+inline constexpr MergePhase last_merge_phase = MergePhase::declined;
 
 /// Why a merge phase was reported; see docs/protocol.md.
 enum class StatusReason : std::uint8_t {
@@ -93,7 +96,12 @@ enum class StatusReason : std::uint8_t {
   space_ahead_lost = 8,   ///< returned/aborted: the space ahead no longer fits (type 6).
   gave_up = 9,            ///< aborted: the merging vehicle gave up (time budget, scenario end).
   lane_reached = 10,      ///< completed.
+  rejected = 11,          ///< declined: f2 rejected, explicitly or by accelerating.
+  yielded = 12,           ///< declined: another merging vehicle holds the right-of-way (FCFS, Section 6.1.3).
+  contended = 13,         ///< declined: three or more vehicles want the area; given up for now (Section 6.1).
+  gap_lost = 14,          ///< declined: the gap no longer met Eq 3 during the window (or f2 changed).
 };
+inline constexpr StatusReason last_status_reason = StatusReason::gap_lost;
 
 /// Topic "row_merge_status": what the merging vehicle did.
 struct MergeStatus {

@@ -13,6 +13,7 @@
 
 #include "row/core/params.hpp"
 #include "row/core/vehicle.hpp"
+#include "row/transport/channel_faults.hpp"
 
 namespace row::scenario {
 
@@ -25,6 +26,28 @@ struct PlannedVehicle {
   std::uint64_t seed = 0;
 };
 
+/// What a run must show (a scenario's `expect { }`); fleet/run_judge.hpp checks it.
+struct BlameExpectation {
+  VehicleId vehicle;
+  VehicleId against;  ///< empty: anyone
+  std::string kind;   ///< a ViolationKind name; empty: any
+};
+struct StatusExpectation {
+  VehicleId vehicle;
+  std::string phase;   ///< a MergePhase name
+  std::string reason;  ///< a StatusReason name; empty: any
+};
+struct Expectations {
+  std::vector<VehicleId> completes, stays, returns, innocent, never_started, lost;
+  std::vector<BlameExpectation> blamed;
+  std::vector<StatusExpectation> statuses;
+  std::optional<std::uint32_t> collisions;
+  bool any() const noexcept {
+    return !completes.empty() || !stays.empty() || !returns.empty() || !innocent.empty() || !never_started.empty() ||
+           !lost.empty() || !blamed.empty() || !statuses.empty() || collisions.has_value();
+  }
+};
+
 struct Plan {
   std::string name;
   std::uint64_t seed = 1;
@@ -35,6 +58,8 @@ struct Plan {
   int domain_id = 0;
   Params params;
   std::vector<PlannedVehicle> vehicles;  ///< placed vehicles first, then generated traffic
+  transport::ChannelFaults channel_faults;  ///< at every receiver's seam
+  Expectations expect;
 };
 
 /// A problem found in a scenario file, with its place.
@@ -72,5 +97,8 @@ const std::string& default_scenario_text();
 
 /// @return a 64-bit seed for vehicle number `index` of a run seeded `seed` (SplitMix64 of both).
 std::uint64_t vehicle_seed(std::uint64_t seed, std::size_t index) noexcept;
+
+/// @return the seed of the faulty channel at the seam of a vehicle whose own stream is seeded `vehicle_seed`.
+std::uint64_t channel_seed(std::uint64_t vehicle_seed) noexcept;
 
 }  // namespace row::scenario

@@ -2,7 +2,13 @@
 /// @file
 /// @brief The in-process world: vehicles driven by the same Vehicle objects as the fleet, stepped in lockstep under
 /// a manual clock, with every message delivered to every other vehicle at the next step (as DDS lockstep does).
+///
+/// What a `row vehicle` process does at its seam, the world does too: every sample is validated
+/// (transport/validation.hpp) before a vehicle hears it, and with channel faults set, each receiver's samples go
+/// through its own seeded FaultyChannel. A vehicle its fault agent crashed or froze stops stepping and publishing;
+/// the others keep its last state, which goes stale.
 
+#include <array>
 #include <functional>
 #include <map>
 #include <memory>
@@ -10,6 +16,8 @@
 
 #include "row/core/referee.hpp"
 #include "row/core/vehicle.hpp"
+#include "row/transport/channel_faults.hpp"
+#include "row/transport/validation.hpp"
 
 namespace row::sim {
 
@@ -19,9 +27,16 @@ using row::find_collisions;
 class World {
  public:
   World(const Params& params, Duration step);
+  ~World();
+  World(World&&) noexcept;
+  World& operator=(World&&) noexcept;
 
-  /// Adds a vehicle; its responder draws come from `rng`. Ids must be unique. @return the vehicle.
-  Vehicle& add(const VehicleSetup& setup, Rng rng);
+  /// Channel faults for every receiver; set before add().
+  void set_channel_faults(const transport::ChannelFaults& faults) { faults_ = faults; }
+
+  /// Adds a vehicle; its responder draws come from `rng`, its channel's from `channel_seed`. Ids must be unique.
+  /// @return the vehicle.
+  Vehicle& add(const VehicleSetup& setup, Rng rng, std::uint64_t channel_seed = 0);
 
   /// @brief One lockstep step: every vehicle sees the states and messages of the previous step, decides and moves;
   /// then the new states and messages are published. Observers see every message and every state.
@@ -31,18 +46,27 @@ class World {
   Duration step_length() const noexcept { return step_; }
   const std::vector<std::unique_ptr<Vehicle>>& vehicles() const noexcept { return vehicles_; }
   Vehicle* find(const VehicleId& id) noexcept;
+  /// The states of the vehicles still running (crashed and frozen ones are not on the road's record any more).
   std::vector<VehicleState> states() const;
+  /// Samples refused by validation, by reason, over all receivers.
+  const std::array<std::uint64_t, transport::refusal_count>& refused() const noexcept { return refused_; }
 
   /// Called for every message sent, with the time it was sent.
   std::function<void(const Message&, Time)> on_message;
 
  private:
+  struct Receiver;
+  void deliver(std::size_t index, const std::vector<Message>& arrived, std::vector<Message>& inbox);
+
   Params params_;
   Duration step_;
   Time now_{};
+  transport::ChannelFaults faults_;
   std::vector<std::unique_ptr<Vehicle>> vehicles_;
-  Perception perception_;             // every vehicle's state at now_
-  std::vector<Message> in_flight_;    // sent during the previous step
+  std::vector<Receiver> receivers_;  // per vehicle, when channel faults are set
+  Perception perception_;            // every vehicle's state at now_ (clean channels)
+  std::vector<Message> in_flight_;   // sent during the previous step
+  std::array<std::uint64_t, transport::refusal_count> refused_{};
 };
 
 }  // namespace row::sim

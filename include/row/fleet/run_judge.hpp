@@ -1,0 +1,52 @@
+#pragma once
+/// @file
+/// @brief Everything a run is judged by, from the steps it produced (in-process or over DDS alike): the referee's
+/// verdicts, each merging vehicle's tally and statuses, the vehicles lost; and a scenario's expectations checked
+/// against them.
+
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "row/core/referee.hpp"
+#include "row/fleet/lockstep.hpp"
+#include "row/fleet/step_observer.hpp"
+#include "row/scenario/scenario.hpp"
+
+namespace row::fleet {
+
+/// A vehicle the run went on without.
+struct LostVehicle {
+  VehicleId id;
+  Step step = 0;    ///< the first step it did not finish
+  std::string why;  ///< "exited: killed by signal 9", "no report within 3000 ms", "crashed", "frozen"
+};
+
+class RunJudge {
+ public:
+  explicit RunJudge(const scenario::Plan& plan);
+
+  /// Feeds step k (-1: the initial states) with every sample written in it.
+  void add_step(Step k, const std::vector<Message>& messages);
+  void add_lost(LostVehicle lost);
+
+  const Referee& referee() const noexcept { return referee_; }
+  const RunTally& tally() const noexcept { return tally_; }
+  const std::vector<LostVehicle>& lost() const noexcept { return lost_; }
+  const std::vector<MergeStatus>& statuses() const noexcept { return statuses_; }
+  const scenario::Plan& plan() const noexcept { return plan_; }
+
+  /// @return one line for every expectation of the plan the run did not meet (empty: all met).
+  std::vector<std::string> unmet() const;
+
+ private:
+  const scenario::Plan& plan_;
+  Referee referee_;
+  RunTally tally_;
+  std::vector<MergeStatus> statuses_;
+  std::map<VehicleId, VehicleState> final_;
+  std::vector<LostVehicle> lost_;
+};
+
+}  // namespace row::fleet

@@ -1,0 +1,22 @@
+# The scenarios with expectations (scenarios/fig11-*, fail-*, fault-*): each one in-process (label core) and as a
+# lockstep fleet over Cyclone DDS (label dds), with the same trace digest. DDS domains 200 + n, one per scenario.
+file(GLOB _scenarios RELATIVE ${PROJECT_SOURCE_DIR}/scenarios CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/scenarios/fig11-*.textproto
+  ${PROJECT_SOURCE_DIR}/scenarios/fail-*.textproto
+  ${PROJECT_SOURCE_DIR}/scenarios/fault-*.textproto)
+list(SORT _scenarios)
+set(_script ${CMAKE_CURRENT_SOURCE_DIR}/run_scenario.sh)
+set(_domain 200)
+foreach(_file ${_scenarios})
+  string(REPLACE ".textproto" "" _name ${_file})
+  add_test(NAME scenario.${_name}.inproc COMMAND ${_script} $<TARGET_FILE:row> ${PROJECT_SOURCE_DIR}/scenarios/${_file})
+  set_tests_properties(scenario.${_name}.inproc PROPERTIES LABELS "core;scenario" TIMEOUT 120)
+  if(ROW_WITH_CYCLONEDDS)
+    add_test(NAME scenario.${_name}.cyclonedds
+             COMMAND ${PROJECT_SOURCE_DIR}/scripts/netns-run ${_script} $<TARGET_FILE:row>
+                     ${PROJECT_SOURCE_DIR}/scenarios/${_file} cyclonedds ${_domain})
+    set_tests_properties(scenario.${_name}.cyclonedds PROPERTIES LABELS "dds;scenario;cyclonedds" TIMEOUT 360
+                         RESOURCE_LOCK dds)
+  endif()
+  math(EXPR _domain "${_domain} + 1")
+endforeach()
