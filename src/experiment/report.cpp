@@ -378,8 +378,7 @@ std::string comparison_markdown(const std::vector<Fig9Row>& fig9, const std::vec
       return r.strategy == cell.strategy && r.flow_veh_h == cell.flow_veh_h;
     });
     if (it == table2.end()) {
-      os << "| Table 2, " << title << " | not run (`row experiment table2`) | - |
-";
+      os << "| Table 2, " << title << " | not run (`row experiment table2`) | - |\n";
       continue;
     }
     const double s1 = 100.0 * it->state1_share, s2 = 100.0 * it->state2_share, s3 = 100.0 * it->state3_share;
