@@ -3,8 +3,9 @@
 #   packet_loss.sh PROBE DOMAIN [LOSS%...]      (default losses: 0 20 50; ROW_LOSS_PINGS: requests per level, 200)
 # As root: two namespaces of this test's own, joined by a veth pair (10.231.0.1/24 in A, 10.231.0.2/24 in B), with
 # no route out of them. In A an nftables table drops LOSS% of the UDP packets that come in on the veth
-# (`numgen random mod 100 < LOSS drop`). transport_probe runs a responder in A and, in B, a pinger (COUNT requests,
-# every one must be answered) and a requester (one negotiation, must end consented), over Cyclone DDS configured for
+# (`numgen random mod 100 < LOSS drop`). transport_probe runs two responders in A and, in B, a pinger (COUNT requests
+# to the first, every one must be answered) and a requester (one negotiation with the second, which must end
+# consented: the first stays granted to the pinger and would answer busy), over Cyclone DDS configured for
 # the veth interface only (a Cyclone XML in the test's temp dir, passed with --vendor-config). The test prints the
 # round trips and the nft counters, and fails unless packets were dropped at every loss above 0.
 # Every process it starts runs under `timeout` and is killed by its pid on exit; the namespaces (and with them the
@@ -68,7 +69,9 @@ for ns in "$ns_a" "$ns_b"; do
   [ -z "$(ip -n "$ns" route show default)" ] || fail "$ns has a default route"
   [ -z "$(ip -n "$ns" route show | grep -v '^10\.231\.0\.0/24 ')" ] || fail "$ns has a route beyond 10.231.0.0/24"
 done
-ip netns exec "$ns_b" ping -c 1 -W 2 "$addr_a" >/dev/null || fail "no ping from $ns_b to $addr_a over the veth"
+if command -v ping >/dev/null; then
+  ip netns exec "$ns_b" ping -c 1 -W 2 "$addr_a" >/dev/null || fail "no ping from $ns_b to $addr_a over the veth"
+fi
 
 # --- Cyclone configurations: the veth interface only, multicast for participant discovery only ---
 cyclone_xml() {  # cyclone_xml INTERFACE
@@ -147,16 +150,20 @@ for loss in "${losses[@]}"; do
   set_loss "$loss"
   run "$dir/responder-$loss.log" 150 "$ns_a" --role=responder --id=resp --limit=140 --vendor-config="$dir/cyclone-a.xml"
   responder=$!
+  # A second responder for the requester: the first one stays granted to the pinger and would answer "busy".
+  run "$dir/responder2-$loss.log" 150 "$ns_a" --role=responder --id=resp2 --limit=140 \
+      --vendor-config="$dir/cyclone-a.xml"
+  responder2=$!
   run "$dir/pinger-$loss.log" 100 "$ns_b" --role=pinger --id=ping --peer=resp --count="$pings" --limit=90 \
       --vendor-config="$dir/cyclone-b.xml"
   pinger=$!
   wait "$pinger"; ping_rc=$?
-  run "$dir/requester-$loss.log" 40 "$ns_b" --role=requester --id=req --peer=resp --limit=30 \
+  run "$dir/requester-$loss.log" 40 "$ns_b" --role=requester --id=req --peer=resp2 --limit=30 \
       --vendor-config="$dir/cyclone-b.xml"
   requester=$!
   wait "$requester"; req_rc=$?
-  kill -TERM "$responder" 2>/dev/null
-  wait "$responder" 2>/dev/null
+  kill -TERM "$responder" "$responder2" 2>/dev/null
+  wait "$responder" "$responder2" 2>/dev/null
   rtt=$(grep '^round trips' "$dir/pinger-$loss.log")
   nego=$(grep '^negotiation' "$dir/requester-$loss.log")
   seen=$(counter_of rowloss 'udp counter')
@@ -167,12 +174,44 @@ for loss in "${losses[@]}"; do
   echo "nft in $ns_a: $seen UDP packets in on $if_a, ${dropped:-?} dropped"
   ip netns exec "$ns_a" nft list table inet rowloss | sed 's/^/  /'
   if [ "$ping_rc" -ne 0 ] || [ "$req_rc" -ne 0 ]; then
-    for f in responder pinger requester; do echo "--- $f log ---"; cat "$dir/$f-$loss.log"; done
+    for f in responder responder2 pinger requester; do echo "--- $f log ---"; cat "$dir/$f-$loss.log"; done
     fail "at $loss % loss the negotiation did not complete (pinger exit $ping_rc, requester exit $req_rc)"
   fi
   [ "$loss" -eq 0 ] || [ "${dropped:-0}" -gt 0 ] || fail "at $loss % loss nft dropped no packet"
   summary+=("loss $loss %: ${rtt#round trips }; $nego; nft dropped ${dropped:-0} of $seen UDP packets in")
 done
+
+# --- part 2 (when ROW_LOSS_ROW and ROW_LOSS_SCENARIO are set): a lockstep fleet across the namespaces, `row fleet
+# --- --no-spawn` in A and its vehicles (`row vehicle --index=K`) in B, at ROW_LOSS_FLEET % loss (default 20) ---
+if [ -n "${ROW_LOSS_ROW:-}" ] && [ -n "${ROW_LOSS_SCENARIO:-}" ]; then
+  row=$ROW_LOSS_ROW scenario=$ROW_LOSS_SCENARIO loss=${ROW_LOSS_FLEET:-20} vehicles=${ROW_LOSS_VEHICLES:-6}
+  echo "=== fleet: $scenario, $vehicles vehicles in $ns_b, the fleet in $ns_a, loss $loss % ==="
+  set_loss "$loss"
+  started=$(date +%s.%N)
+  timeout -k 5 150 ip netns exec "$ns_a" "$row" fleet "$scenario" --no-spawn --quiet --vendor cyclonedds \
+    --domain "$domain" --until 30 --vendor-config "$dir/cyclone-a.xml" --trace "$dir/fleet.trace" \
+    >"$dir/fleet.log" 2>&1 &
+  fleet=$!
+  pids+=("$fleet")
+  for k in $(seq 0 $((vehicles - 1))); do
+    timeout -k 5 150 ip netns exec "$ns_b" "$row" vehicle --scenario "$scenario" --index "$k" --vendor cyclonedds \
+      --domain "$domain" --until 30 --vendor-config "$dir/cyclone-b.xml" >"$dir/vehicle-$k.log" 2>&1 &
+    pids+=("$!")
+  done
+  wait "$fleet"; fleet_rc=$?
+  wall=$(echo "$(date +%s.%N) $started" | awk '{ printf "%.1f", $1 - $2 }')
+  seen=$(counter_of rowloss 'udp counter')
+  dropped=0
+  [ "$loss" -gt 0 ] && dropped=$(counter_of rowloss 'drop')
+  cat "$dir/fleet.log"
+  echo "fleet exit $fleet_rc after $wall s wall; nft dropped $dropped of $seen UDP packets in"
+  if [ "$fleet_rc" -ne 0 ] || ! grep -q "Run: completed after 300 steps" "$dir/fleet.log"; then
+    for k in $(seq 0 $((vehicles - 1))); do echo "--- vehicle $k ---"; tail -5 "$dir/vehicle-$k.log"; done
+    fail "the fleet across the namespaces did not complete at $loss % loss"
+  fi
+  [ "$loss" -eq 0 ] || [ "${dropped:-0}" -gt 0 ] || fail "at $loss % loss nft dropped no packet"
+  summary+=("fleet at loss $loss %: completed 300 steps with $vehicles vehicles in $wall s wall; nft dropped $dropped of $seen UDP packets in")
+fi
 
 for ns in "$ns_a" "$ns_b"; do
   stray=$(ip netns exec "$ns" nft list table inet rowcheck | sed -n 's/.*counter packets \([0-9]*\) bytes.*/\1/p' |
