@@ -24,14 +24,15 @@ function(row_model_check name)
     list(APPEND args -DPROPERTY=${ARG_PROPERTY})
   endif()
   add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} ${args} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_spin.cmake)
-  set_tests_properties(${name} PROPERTIES LABELS model TIMEOUT 120)
+  set_tests_properties(${name} PROPERTIES LABELS model TIMEOUT 300)
 endfunction()
 
-# The model as implemented: every property holds.
-row_model_check(model_protocol_channel EXPECT pass DEFINES ${ROW_MODEL_CHANNEL})
-row_model_check(model_protocol_environment EXPECT pass DEFINES ${ROW_MODEL_ENVIRONMENT})
-row_model_check(model_protocol_mixed EXPECT pass DEFINES ${ROW_MODEL_MIXED})
-row_model_check(model_protocol_give_up EXPECT pass DEFINES ${ROW_MODEL_CHANNEL} -DGIVE_UP=6)
+# The model as implemented (a busy reject does not refuse f2: -DBUSY_RETRY, src/core/new_strategy.cpp): every
+# property holds, the FCFS winner's P5b included.
+row_model_check(model_protocol_channel EXPECT pass DEFINES ${ROW_MODEL_CHANNEL} -DBUSY_RETRY -DCHECK_P5B)
+row_model_check(model_protocol_environment EXPECT pass DEFINES ${ROW_MODEL_ENVIRONMENT} -DBUSY_RETRY)
+row_model_check(model_protocol_mixed EXPECT pass DEFINES ${ROW_MODEL_MIXED} -DBUSY_RETRY -DCHECK_P5B)
+row_model_check(model_protocol_give_up EXPECT pass DEFINES ${ROW_MODEL_CHANNEL} -DBUSY_RETRY -DGIVE_UP=6)
 
 # Deliberately broken variants: the check passes only if spin finds the named property violated.
 row_model_check(model_broken_acquiesce EXPECT violation PROPERTY P3_acquiesce_fresh
@@ -43,6 +44,7 @@ row_model_check(model_broken_tie_two_owners EXPECT violation PROPERTY P1_one_own
 row_model_check(model_broken_recheck EXPECT violation PROPERTY P2_consent_no_forbidden
                 DEFINES ${ROW_MODEL_ENVIRONMENT} -DBROKEN_RECHECK)
 
-# The fixes docs/protocol.md proposes for its findings: with them P5b holds too.
-row_model_check(model_fixed_fcfs_channel EXPECT pass DEFINES ${ROW_MODEL_CHANNEL} -DCHECK_P5B -DBUSY_RETRY)
-row_model_check(model_fixed_fcfs_mixed EXPECT pass DEFINES ${ROW_MODEL_MIXED} -DCHECK_P5B -DBUSY_RETRY)
+# The implementation before the model's first finding (a busy reject refused f2 for good): the FCFS winner can
+# be shut out.
+row_model_check(model_broken_busy_refusal EXPECT violation PROPERTY P5b_fcfs_winner
+                DEFINES ${ROW_MODEL_CHANNEL} -DCHECK_P5B)
