@@ -481,6 +481,29 @@ void add_experiment(CLI::App& app, Context& context) {
     std::cout << ex::trial_scenario_text(setup, seed, name);
   });
 
+  auto failure = std::make_shared<TrialOptions>();
+  CLI::App* ft = cmd->add_subcommand(
+      "failure-trial", "Run Table 2 trial INDEX of (strategy, flow) in-process and print its draws and outcome");
+  add_trial_options(*ft, *failure);
+  ft->callback([failure] {
+    const ex::FailurePoint point{failure->strategy == "rss" ? StrategyKind::rss : StrategyKind::new_strategy,
+                                 failure->flow};
+    sim::FailureTrialSetup base;
+    base.time_cap = from_seconds(failure->cap_s);
+    const std::uint64_t seed = ex::trial_seed(failure->seed, ex::failure_point_key(point), failure->index);
+    const auto setup = ex::failure_setup(base, point, seed);
+    const auto r = sim::run_failure_trial(setup, seed);
+    std::printf("failure trial %llu seed %llu: f2 %.2f m/s, accelerates %.2f s after the move at %.2f m/s^2: "
+                "%s (State %d) at %.1f s, move started at %.1f s, returns %u, elude %.2f s, return needed %.2f s",
+                static_cast<unsigned long long>(failure->index), static_cast<unsigned long long>(seed),
+                setup.f2_speed_mps, setup.accel_start_s, setup.accel_mps2, sim::to_string(r.state),
+                static_cast<int>(r.state), r.time_cost_s,
+                r.stats.started_at ? to_seconds(*r.stats.started_at) : -1.0, r.stats.returns,
+                r.stats.elude_time_s.value_or(-1.0), r.stats.return_time_needed_s.value_or(-1.0));
+    for (const auto& c : r.collisions) std::printf("; collision: %s hit %s", c.rear.c_str(), c.front.c_str());
+    std::printf("\n");
+  });
+
   auto one = std::make_shared<TrialOptions>();
   CLI::App* trial = cmd->add_subcommand("trial", "Run trial INDEX of a point in-process and print its outcome");
   add_trial_options(*trial, *one);

@@ -111,10 +111,13 @@ LossResults run_loss(const sim::MergeTrialSetup& base, const std::vector<LossPoi
     setups.push_back(loss_setup(base, p));
     options.point_keys.push_back(point_key({p.arm, p.flow_veh_h}));
   }
-  r.outcomes = run_trials<TrialOutcome>(points.size(), trials, options,
-                                        [&](std::size_t point, std::size_t, std::uint64_t seed) {
-                                          return outcome_of(sim::run_merge_trial(setups[point], seed));
-                                        });
+  r.outcomes = run_trials<LossOutcome>(points.size(), trials, options,
+                                       [&](std::size_t point, std::size_t, std::uint64_t seed) {
+                                         const auto t = sim::run_merge_trial(setups[point], seed);
+                                         return LossOutcome{outcome_of(t), t.stats.requests_sent,
+                                                            t.stats.acquiesced,
+                                                            static_cast<std::uint32_t>(t.violations.size())};
+                                       });
   return r;
 }
 
@@ -122,9 +125,15 @@ std::vector<LossRow> loss_rows(const LossResults& results) {
   std::vector<LossRow> out;
   for (std::size_t i = 0; i < results.points.size(); ++i) {
     const auto first = results.outcomes.begin() + static_cast<std::ptrdiff_t>(i * results.trials);
-    const std::vector<TrialOutcome> of(first, first + static_cast<std::ptrdiff_t>(results.trials));
-    const TimeSummary t = summarize_time(of);
+    std::vector<TrialOutcome> of;
     LossRow row;
+    for (auto it = first; it != first + static_cast<std::ptrdiff_t>(results.trials); ++it) {
+      of.push_back(it->outcome);
+      row.requests += it->requests;
+      row.acquiesced += it->acquiesced;
+      row.violations += it->violations;
+    }
+    const TimeSummary t = summarize_time(of);
     row.strategy = results.points[i].arm.strategy == StrategyKind::rss ? "rss" : "new";
     row.loss = results.points[i].loss;
     row.trials = of.size();

@@ -258,15 +258,8 @@ std::string fig10_plot_script(const std::vector<Fig10Row>& rows, const std::stri
   return os.str();
 }
 
-std::string comparison_markdown(const std::vector<Fig9Row>& fig9, const std::vector<Fig10Row>& fig10,
-                                const std::vector<Table2Row>& table2) {
-  std::ostringstream os;
-  const std::size_t trials = fig9.empty() ? (fig10.empty() ? 0 : fig10.front().trials) : fig9.front().trials;
-  const std::size_t trials2 = table2.empty() ? 0 : table2.front().trials;
-  os << "| paper (Section 5 / 6.3) | this project (" << trials << " trials per point"
-     << (table2.empty() ? std::string() : "; Table 2: " + std::to_string(trials2) + " a point") << ") | agrees |\n"
-     << "|---|---|---|\n";
-
+// Rows 1-3 of the comparison: the claims of Section 5 (Fig 9, Fig 10).
+static void section5_rows(std::ostringstream& os, const std::vector<Fig9Row>& fig9, const std::vector<Fig10Row>& fig10) {
   // 1. RSS: above 2 min for flows above about 1160 veh/h.
   {
     std::vector<Fig9Row> rss;
@@ -368,6 +361,22 @@ std::string comparison_markdown(const std::vector<Fig9Row>& fig9, const std::vec
        << (agrees ? "yes (at the largest budget)" : "no") << " |\n";
   }
 
+}
+
+std::string comparison_markdown(const std::vector<Fig9Row>& fig9, const std::vector<Fig10Row>& fig10,
+                                const std::vector<Table2Row>& table2) {
+  std::ostringstream os;
+  const std::size_t trials = fig9.empty() ? (fig10.empty() ? 0 : fig10.front().trials) : fig9.front().trials;
+  const std::size_t trials2 = table2.empty() ? 0 : table2.front().trials;
+  const bool section5 = !fig9.empty() || !fig10.empty() || table2.empty();
+  os << "| paper (Section 5 / 6.3) | this project ("
+     << (section5 ? std::to_string(trials) + " trials per point" : std::string())
+     << (table2.empty() ? std::string() : (section5 ? "; " : "") + std::string("Table 2: ") +
+                                              std::to_string(trials2) + " trials a point")
+     << ") | agrees |\n"
+     << "|---|---|---|\n";
+  if (section5) section5_rows(os, fig9, fig10);
+
   // 4. Table 2 (Section 6.3): the shares of the three states, ours beside the paper's.
   for (const auto& cell : paper_table2()) {
     const std::string title = fmt(-1, cell.flow_veh_h) + " veh/h, " +
@@ -468,13 +477,14 @@ std::variant<std::vector<LossRow>, std::string> parse_loss_csv(const std::string
 
 std::string loss_text(const std::vector<LossRow>& rows) {
   std::ostringstream os;
-  char line[160];
-  std::snprintf(line, sizeof line, "%-8s %6s %7s %11s %10s %12s\n", "strategy", "loss", "trials", "completed %",
-                "collisions", "mean time s");
+  char line[200];
+  std::snprintf(line, sizeof line, "%-8s %6s %7s %11s %10s %12s %9s %11s %11s\n", "strategy", "loss", "trials",
+                "completed %", "collisions", "mean time s", "requests", "acquiesced", "violations");
   os << line;
   for (const auto& r : rows) {
-    std::snprintf(line, sizeof line, "%-8s %5.0f%% %7zu %11.2f %10zu %12.1f\n", r.strategy.c_str(), 100.0 * r.loss,
-                  r.trials, 100.0 * r.completed_share, r.collisions, r.mean_time_s);
+    std::snprintf(line, sizeof line, "%-8s %5.0f%% %7zu %11.2f %10zu %12.1f %9zu %11zu %11zu\n", r.strategy.c_str(),
+                  100.0 * r.loss, r.trials, 100.0 * r.completed_share, r.collisions, r.mean_time_s, r.requests,
+                  r.acquiesced, r.violations);
     os << line;
   }
   return os.str();

@@ -243,7 +243,7 @@ TEST(Loss, SetupDropsEveryTopicAndLossZeroIsFig9) {
   RunnerOptions options{1, 4, nullptr, {}};
   const auto lossy = run_loss(base, {{{StrategyKind::new_strategy, 0.5}, 1200, 0.0}}, 3, options);
   const auto fig9 = run_lane_change(base, {{{StrategyKind::new_strategy, 0.5}, 1200}}, 3, options);
-  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(lossy.outcomes[i].time_s, fig9.outcomes[i].time_s);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(lossy.outcomes[i].outcome.time_s, fig9.outcomes[i].time_s);
 }
 
 TEST(LaneChange, PointKeysAreDistinct) {

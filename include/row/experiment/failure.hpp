@@ -103,10 +103,18 @@ std::vector<LossPoint> loss_grid(const std::vector<StrategyArm>& arms, const std
 /// @return `base` for the point: its arm and flow (trial_setup) and channel faults dropping `loss` of every topic.
 sim::MergeTrialSetup loss_setup(const sim::MergeTrialSetup& base, const LossPoint& point);
 
+/// One lossy trial: its outcome, and what loss does to the negotiation.
+struct LossOutcome {
+  TrialOutcome outcome;
+  std::uint32_t requests = 0;
+  std::uint32_t acquiesced = 0;  ///< windows that passed in silence taken as acquiescence (MergeStats::acquiesced)
+  std::uint32_t violations = 0;  ///< right-of-way violations the referee saw
+};
+
 struct LossResults {
   std::vector<LossPoint> points;
   std::size_t trials = 0;
-  std::vector<TrialOutcome> outcomes;  ///< outcomes[point * trials + trial]
+  std::vector<LossOutcome> outcomes;  ///< outcomes[point * trials + trial]
 };
 
 /// @brief Runs `trials` Section 5 merge trials of every loss point (keyed as the Fig 9 point of its arm and flow).
@@ -122,13 +130,17 @@ struct LossRow {
   double completed_share = 0.0;
   std::size_t collisions = 0;
   double mean_time_s = 0.0;
+  // Not in loss.csv (its columns are fixed); loss_text prints them. 0 after parse_loss_csv.
+  std::size_t requests = 0;    ///< requests sent, over all trials
+  std::size_t acquiesced = 0;  ///< of them, ended in silence taken as acquiescence
+  std::size_t violations = 0;  ///< right-of-way violations, over all trials
 };
 inline constexpr const char* loss_header = "strategy,loss,trials,completed_share,collisions,mean_time_s";
 
 std::vector<LossRow> loss_rows(const LossResults& results);
 std::string to_csv(const std::vector<LossRow>& rows);
 std::variant<std::vector<LossRow>, std::string> parse_loss_csv(const std::string& text);
-/// @return the rows as a fixed-width text table (for the terminal).
+/// @return the rows as a fixed-width text table (for the terminal), with requests, acquiesced and violations.
 std::string loss_text(const std::vector<LossRow>& rows);
 
 }  // namespace row::experiment
