@@ -152,7 +152,7 @@ void add_fleet(CLI::App& app, Context& context) {
     std::string trace;
     double startup_s = 20.0;
     double step_s = 10.0;
-    double loss_s = 10.0;
+    double loss_s = 5.0;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("fleet", "Run a scenario as a fleet of vehicle processes over DDS");

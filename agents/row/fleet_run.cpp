@@ -118,7 +118,8 @@ FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings,
       std::chrono::duration_cast<std::chrono::nanoseconds>(epoch.time_since_epoch()).count();
   for (std::size_t i = 0; settings.spawn && i < plan.vehicles.size(); ++i) {
     std::vector<std::string> argv{settings.self_exe, "vehicle", "--index=" + std::to_string(i),
-                                  "--wait-bound=" + std::to_string(settings.step_bound.count()),
+                                  // A tick may wait for the loss bound (a silent vehicle) on top of the step bound.
+                                  "--wait-bound=" + std::to_string((settings.step_bound + settings.loss_bound).count()),
                                   "--epoch-ns=" + std::to_string(epoch_ns)};
     argv.insert(argv.end(), settings.vehicle_args.begin(), settings.vehicle_args.end());
     if (auto error = children.spawn(plan.vehicles[i].setup.id, argv)) {
@@ -154,14 +155,21 @@ FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings,
         observer.add(*m);
       }
     }
-    while (auto tick = master.due()) {
-      now = tick->time;
-      t.publish(*tick, now);
-    }
     observer.release(master, [&](fleet::Step k, const std::vector<Message>& messages) {
       on_step(k, messages);
       result.steps = k + 1;
     });
+    // The fleet's own readers are readers like the vehicles': a writer keeps only the last few samples of each
+    // instance (keep-last), so the clock must not run ahead of what the recorder has: tick k only once every sample
+    // up to step k - 3 has arrived here (for ticks 0-2: every initial state).
+    for (;;) {
+      const fleet::Step next = master.awaited() + 1;
+      if (observer.released_through() < std::max<fleet::Step>(-1, next - 3)) break;
+      const auto tick = master.due();
+      if (!tick) break;
+      now = tick->time;
+      t.publish(*tick, now);
+    }
     if (master.awaited() != awaited) {
       awaited = master.awaited();
       awaited_since = Clock::now();

@@ -26,7 +26,7 @@ struct FleetSettings {
   std::optional<std::string> secure;           ///< --secure DIR: DDS Security, the fleet's identity "fleet"
   /// A vehicle whose report of a step has not come within this, while others' did, is lost: the run goes on
   /// without it. (When nobody reports, the run has stalled: step_bound.)
-  std::chrono::milliseconds loss_bound{10000};
+  std::chrono::milliseconds loss_bound{5000};
 };
 
 struct FleetResult {
