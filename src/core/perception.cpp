@@ -16,9 +16,8 @@ Neighbours find_neighbours(const VehicleState& ego, LaneIndex origin, LaneIndex 
            std::abs(candidate.state.position_m - ego.position_m) < std::abs(current->state.position_m - ego.position_m);
   };
   for (const auto& [id, other] : perceived) {
-    if (id == ego.id) continue;
     const double dx = other.state.position_m - ego.position_m;
-    if (std::abs(dx) > horizon_m) continue;
+    if (std::abs(dx) > horizon_m || id == ego.id) continue;
     const bool ahead = dx > 0.0;
     if (occupies_lane(other.state, origin)) {
       auto& slot = ahead ? n.l1 : n.f1;

@@ -19,17 +19,30 @@ std::string metres(const char* what, double d, double limit) {
 }  // namespace
 
 std::vector<Collision> find_collisions(const std::vector<VehicleState>& states, Time now, const Params& p) {
-  std::vector<Collision> out;
-  for (std::size_t i = 0; i < states.size(); ++i) {
-    for (std::size_t j = i + 1; j < states.size(); ++j) {
-      const VehicleState& a = states[i];
-      const VehicleState& b = states[j];
-      if (std::abs(a.position_m - b.position_m) >= p.vehicle_length_m) continue;
-      const bool share_lane = occupies_lane(a, b.lane) || occupies_lane(a, b.target_lane) || occupies_lane(b, a.lane);
-      if (!share_lane) continue;
-      const bool a_behind = a.position_m < b.position_m || (a.position_m == b.position_m && a.id < b.id);
-      out.push_back(a_behind ? Collision{a.id, b.id, now} : Collision{b.id, a.id, now});
+  // Only vehicles less than a length apart can collide: sweep the states in position order, so a step costs
+  // O(n log n), not O(n^2). The pairs come out in the order of the plain double loop over `states` (i < j).
+  std::vector<std::size_t> by_position(states.size());
+  for (std::size_t i = 0; i < states.size(); ++i) by_position[i] = i;
+  std::sort(by_position.begin(), by_position.end(),
+            [&](std::size_t a, std::size_t b) { return states[a].position_m < states[b].position_m; });
+  std::vector<std::pair<std::size_t, std::size_t>> close;
+  for (std::size_t k = 0; k < by_position.size(); ++k) {
+    const VehicleState& a = states[by_position[k]];
+    for (std::size_t m = k + 1; m < by_position.size(); ++m) {
+      const VehicleState& b = states[by_position[m]];
+      if (b.position_m - a.position_m >= p.vehicle_length_m) break;
+      close.emplace_back(std::min(by_position[k], by_position[m]), std::max(by_position[k], by_position[m]));
     }
+  }
+  std::sort(close.begin(), close.end());
+  std::vector<Collision> out;
+  for (const auto& [i, j] : close) {
+    const VehicleState& a = states[i];
+    const VehicleState& b = states[j];
+    const bool share_lane = occupies_lane(a, b.lane) || occupies_lane(a, b.target_lane) || occupies_lane(b, a.lane);
+    if (!share_lane) continue;
+    const bool a_behind = a.position_m < b.position_m || (a.position_m == b.position_m && a.id < b.id);
+    out.push_back(a_behind ? Collision{a.id, b.id, now} : Collision{b.id, a.id, now});
   }
   return out;
 }
@@ -99,7 +112,7 @@ void Referee::judge_lane_change(Time now, const VehicleState& mover, const std::
   const VehicleState* f2 = nullptr;
   const VehicleState* l2 = nullptr;
   for (const auto& o : states) {
-    if (o.id == mover.id || !occupies_lane(o, target)) continue;
+    if (!occupies_lane(o, target) || o.id == mover.id) continue;
     if (o.position_m <= mover.position_m) {
       if (!f2 || o.position_m > f2->position_m) f2 = &o;
     } else if (!l2 || o.position_m < l2->position_m) {
@@ -132,7 +145,7 @@ void Referee::judge_move_in_progress(Time now, const VehicleState& mover, const 
   const Params& p = params_;
   const VehicleState* f2 = nullptr;
   for (const auto& o : states) {
-    if (o.id == mover.id || !occupies_lane(o, mover.target_lane) || o.position_m > mover.position_m) continue;
+    if (o.position_m > mover.position_m || !occupies_lane(o, mover.target_lane) || o.id == mover.id) continue;
     if (!f2 || o.position_m > f2->position_m) f2 = &o;
   }
   if (!f2) return;
@@ -154,15 +167,18 @@ void Referee::judge_move_in_progress(Time now, const VehicleState& mover, const 
 
 void Referee::judge(Time now, const std::vector<VehicleState>& states) {
   const Params& p = params_;
-  auto move_started = [&](const VehicleState& v) {
+  // A move starts when a vehicle's target lane differs from its lane and did not at the previous judge().
+  std::vector<bool> started(states.size(), false);
+  for (std::size_t i = 0; i < states.size(); ++i) {  // every start of this step is known before any move is judged
+    const VehicleState& v = states[i];
+    if (v.target_lane == v.lane) continue;
     const auto prev = previous_.find(v.id);
-    return v.target_lane != v.lane && (prev == previous_.end() || prev->second.target_lane == prev->second.lane);
-  };
-  for (const auto& v : states) {  // every start of this step is known before any move is judged
-    if (move_started(v)) move_started_at_[v.id] = now;
+    started[i] = prev == previous_.end() || prev->second.target_lane == prev->second.lane;
+    if (started[i]) move_started_at_[v.id] = now;
   }
-  for (const auto& v : states) {
-    if (move_started(v)) {
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    const VehicleState& v = states[i];
+    if (started[i]) {
       judge_lane_change(now, v, states);
     } else if (v.target_lane != v.lane) {
       judge_move_in_progress(now, v, states);
@@ -172,7 +188,7 @@ void Referee::judge(Time now, const std::vector<VehicleState>& states) {
   for (const auto& x : states) {
     if (x.accel_mps2 <= p.accel_tolerance_mps2) continue;
     for (const auto& y : states) {
-      if (y.id == x.id || y.position_m <= x.position_m || !(occupies_lane(y, x.lane))) continue;
+      if (y.position_m <= x.position_m || !occupies_lane(y, x.lane)) continue;  // x itself, too
       if (x.speed_mps <= y.speed_mps) continue;  // accelerating but not closing in: no area is entered
       const double d = gap_ahead(x, y, p);
       if (d > p.search_horizon_m) continue;
@@ -185,7 +201,8 @@ void Referee::judge(Time now, const std::vector<VehicleState>& states) {
       if (d < f) add({now, x.id, y.id, ViolationKind::closed_into_forbidden_area, metres("F(leader,f), Eq 1-1", d, f)});
     }
   }
-  for (const auto& c : find_collisions(states, now, p)) {
+  now_colliding_ = find_collisions(states, now, p);
+  for (const auto& c : now_colliding_) {
     if (!collided_.insert({c.rear, c.front}).second) continue;
     JudgedCollision j{c, std::nullopt};
     for (const auto& v : violations_) {  // in time order: the first violation by either party

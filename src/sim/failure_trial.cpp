@@ -81,7 +81,7 @@ FailureTrialResult run_failure_trial(const FailureTrialSetup& s, std::uint64_t s
     ++r.steps;
     const auto states = world.states();
     referee.judge(world.now(), states);
-    r.collisions = find_collisions(states, world.now(), s.params);
+    r.collisions = referee.collisions_now();
     if (!r.collisions.empty()) {
       r.state = FailureState::collision;
       break;

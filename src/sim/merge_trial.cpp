@@ -68,7 +68,7 @@ MergeTrialResult run_merge_trial(const MergeTrialSetup& s, std::uint64_t seed) {
     ++r.steps;
     const auto states = world.states();
     referee.judge(world.now(), states);
-    r.collisions = find_collisions(states, world.now(), s.params);
+    r.collisions = referee.collisions_now();
     if (!r.collisions.empty() || ego.strategy()->finished()) break;
   }
   r.violations = referee.violations();

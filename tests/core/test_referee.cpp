@@ -4,6 +4,11 @@
 //   L1                   [ego]
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "row/core/perception.hpp"
 #include "row/core/referee.hpp"
 
 namespace row {
@@ -138,6 +143,49 @@ TEST_F(RefereeTest, ACollisionWithoutAnyViolationHasNoBlame) {
   EXPECT_FALSE(referee_.collisions()[0].first_violation);
   step(milliseconds{100}, {car("a", 2, 0.0), car("b", 2, 4.0)});
   EXPECT_EQ(referee_.collisions().size(), 1U);  // reported once
+}
+
+TEST_F(RefereeTest, CollisionsNowListsEveryCollisionOfTheLastStepReportedOrNot) {
+  step(milliseconds{0}, {car("a", 2, 0.0), car("b", 2, 4.0)});
+  ASSERT_EQ(referee_.collisions_now().size(), 1U);
+  step(milliseconds{100}, {car("a", 2, 0.0), car("b", 2, 4.0)});
+  EXPECT_EQ(referee_.collisions_now().size(), 1U);  // still colliding, though reported once only
+  step(milliseconds{200}, {car("a", 2, 0.0), car("b", 2, 5.0)});
+  EXPECT_TRUE(referee_.collisions_now().empty());   // exactly one length apart: touching is not a collision
+}
+
+// find_collisions sweeps the states in position order; what it finds, and in what order, is the plain definition:
+// every pair i < j of `states` less than a length apart that shares a lane.
+TEST(FindCollisions, SweepFindsWhatThePairwiseDefinitionFindsInTheSameOrder) {
+  const Params p;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> where(0.0, 60.0);
+  std::uniform_int_distribution<int> lane(1, 3);
+  for (int round = 0; round < 200; ++round) {
+    std::vector<VehicleState> states;
+    for (int i = 0; i < 12; ++i) {
+      const LaneIndex l = lane(rng);
+      const LaneIndex target = (i % 4 == 0) ? static_cast<LaneIndex>(l == 3 ? 2 : l + 1) : l;
+      states.push_back(car(("v" + std::to_string(i)).c_str(), l, std::floor(where(rng)), 20.0, 0.0, target));
+    }
+    std::vector<Collision> expected;
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      for (std::size_t j = i + 1; j < states.size(); ++j) {
+        const VehicleState& a = states[i];
+        const VehicleState& b = states[j];
+        if (std::abs(a.position_m - b.position_m) >= p.vehicle_length_m) continue;
+        if (!occupies_lane(a, b.lane) && !occupies_lane(a, b.target_lane) && !occupies_lane(b, a.lane)) continue;
+        const bool a_behind = a.position_m < b.position_m || (a.position_m == b.position_m && a.id < b.id);
+        expected.push_back(a_behind ? Collision{a.id, b.id, {}} : Collision{b.id, a.id, {}});
+      }
+    }
+    const auto found = find_collisions(states, {}, p);
+    ASSERT_EQ(found.size(), expected.size()) << "round " << round;
+    for (std::size_t k = 0; k < found.size(); ++k) {
+      EXPECT_EQ(found[k].rear, expected[k].rear) << "round " << round << ", collision " << k;
+      EXPECT_EQ(found[k].front, expected[k].front) << "round " << round << ", collision " << k;
+    }
+  }
 }
 
 }  // namespace

@@ -2,11 +2,11 @@
 /// @file
 /// @brief What a vehicle knows of the others: their newest states, and who its neighbours l1, f1, l2, f2 are.
 
-#include <map>
 #include <optional>
 
 #include "row/core/gap_acceptance.hpp"
 #include "row/core/params.hpp"
+#include "row/core/vehicle_map.hpp"
 #include "row/protocol/messages.hpp"
 
 namespace row {
@@ -18,7 +18,7 @@ struct Perceived {
 };
 
 /// Every other vehicle's newest state, ordered by id so that iteration is reproducible.
-using Perception = std::map<VehicleId, Perceived>;
+using Perception = VehicleMap<Perceived>;
 
 /// The four neighbours of Fig 2. Pointers into the Perception they were found in; null when absent.
 struct Neighbours {

@@ -25,6 +25,7 @@
 
 #include "row/core/fcfs.hpp"
 #include "row/core/params.hpp"
+#include "row/core/vehicle_map.hpp"
 #include "row/protocol/messages.hpp"
 
 namespace row {
@@ -74,6 +75,8 @@ class Referee {
 
   const std::vector<Violation>& violations() const noexcept { return violations_; }
   const std::vector<JudgedCollision>& collisions() const noexcept { return collisions_; }
+  /// Every collision in the states of the last judge() (find_collisions of them), reported before or not.
+  const std::vector<Collision>& collisions_now() const noexcept { return now_colliding_; }
 
  private:
   void judge_lane_change(Time now, const VehicleState& mover, const std::vector<VehicleState>& states);
@@ -81,7 +84,7 @@ class Referee {
   void add(Violation v);
 
   Params params_;
-  std::map<VehicleId, VehicleState> previous_;                // states at the previous judge()
+  VehicleMap<VehicleState> previous_;                         // states at the previous judge()
   std::map<std::pair<VehicleId, RequestId>, VehicleId> requests_;  // (requester, id) -> addressee
   std::map<VehicleId, VehicleId> granted_;                     // responder -> grantee (explicit or silent)
   std::set<std::pair<VehicleId, RequestId>> rejected_;         // requests their addressee rejected explicitly
@@ -92,6 +95,7 @@ class Referee {
   std::set<std::tuple<VehicleId, VehicleId, ViolationKind>> reported_;
   std::vector<Violation> violations_;
   std::vector<JudgedCollision> collisions_;
+  std::vector<Collision> now_colliding_;
 };
 
 }  // namespace row
