@@ -31,6 +31,8 @@ add_subdirectory(src/scenario)
 add_subdirectory(src/fleet)
 add_subdirectory(src/trace)
 add_subdirectory(src/experiment)
+add_subdirectory(src/conform)
+add_subdirectory(bench)
 add_subdirectory(agents)
 
 if(BUILD_TESTING)

@@ -10,6 +10,7 @@
 
 #include "commands.hpp"
 #include "fleet_run.hpp"
+#include "hosts_file.hpp"
 #include "plan_options.hpp"
 #include "row/core/strategy.hpp"
 #include "row/trace/trace.hpp"
@@ -141,6 +142,16 @@ void print_trace_line(const std::string& path) {
   }
 }
 
+/// @return why `plan` cannot be split over hosts, or nullopt.
+std::optional<std::string> split_problem(const scenario::Plan& plan) {
+  if (plan.vendor == "inproc") return std::string{"a split fleet needs a DDS vendor, not inproc"};
+  if (plan.clock != scenario::ClockMode::lockstep) {
+    return std::string{"a split fleet runs lockstep scenarios only (real time would need one epoch and synchronised "
+                       "clocks on every host)"};
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 void add_fleet(CLI::App& app, Context& context) {
@@ -153,6 +164,8 @@ void add_fleet(CLI::App& app, Context& context) {
     double startup_s = 20.0;
     double step_s = 10.0;
     double loss_s = 5.0;
+    std::string hosts;
+    std::size_t part = 0;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("fleet", "Run a scenario as a fleet of vehicle processes over DDS");
@@ -167,6 +180,14 @@ void add_fleet(CLI::App& app, Context& context) {
       ->capture_default_str();
   cmd->add_option("--loss-bound", o->loss_s,
                   "a vehicle silent this long while others report is lost and the run goes on without it, wall s")
+      ->capture_default_str();
+  auto* hosts = cmd->add_option("--hosts", o->hosts,
+                                 "a hosts file (idl/row/hosts.proto): one lockstep run split over several hosts, "
+                                 "`row fleet --hosts FILE --part K` on host K (docs/deployment.md)");
+  cmd->add_option("--part", o->part,
+                  "with --hosts: the part this host runs; part 0 also runs the clock master, the referee and the "
+                  "recorder, every other part only its vehicles")
+      ->needs(hosts)
       ->capture_default_str();
   cmd->footer("Exit codes: 0 the run completed without collision, 1 a collision happened, 3 a vehicle failed or "
               "the fleet stalled, 4 interrupted, 5 the scenario's expectations were not met, 2 bad scenario or "
@@ -186,11 +207,38 @@ void add_fleet(CLI::App& app, Context& context) {
       std::ofstream(child.scenario) << scenario::default_scenario_text();
     }
     if (!child.domain) child.domain = plan->domain_id;
+    std::optional<HostPart> mine;  // --hosts: this host's share
+    if (!o->hosts.empty()) {
+      if (auto problem = split_problem(*plan)) {
+        std::fprintf(stderr, "row fleet: --hosts: %s\n", problem->c_str());
+        return;
+      }
+      const auto parts = load_hosts(o->hosts, *plan);
+      if (const auto* problems = std::get_if<std::vector<scenario::Problem>>(&parts)) {
+        for (const auto& p : *problems) std::fprintf(stderr, "row fleet: %s\n", to_string(p).c_str());
+        return;
+      }
+      const auto& all = std::get<std::vector<HostPart>>(parts);
+      if (o->part >= all.size()) {
+        std::fprintf(stderr, "row fleet: --part %zu: %s has parts 0 to %zu\n", o->part, o->hosts.c_str(),
+                     all.size() - 1);
+        return;
+      }
+      mine = all[o->part];
+      if (!child.network) child.network = mine->network;  // the command line wins over the file
+    }
 
     std::printf("row fleet: scenario %s, %zu vehicles, vendor %s, %s steps of %.3f s for %.1f s, seed %llu, domain %d\n",
                 plan->name.c_str(), plan->vehicles.size(), plan->vendor.c_str(),
                 plan->clock == scenario::ClockMode::lockstep ? "lockstep" : "real-time", to_seconds(plan->step),
                 to_seconds(plan->until), static_cast<unsigned long long>(plan->seed), plan->domain_id);
+    if (mine) {
+      std::string ids;
+      for (const auto i : mine->vehicles) ids += (ids.empty() ? "" : ", ") + plan->vehicles[i].setup.id;
+      std::printf("row fleet: part %zu (%s) of %s: %zu vehicles (%s), network %s%s\n", o->part, mine->name.c_str(),
+                  o->hosts.c_str(), mine->vehicles.size(), ids.empty() ? "none" : ids.c_str(),
+                  child.network->c_str(), o->part == 0 ? "; the clock master, referee and recorder" : "");
+    }
     std::fflush(stdout);
     FleetSettings settings;
     settings.vehicle_args = child.as_args();
@@ -202,6 +250,20 @@ void add_fleet(CLI::App& app, Context& context) {
     settings.spawn = !o->no_spawn;
     settings.secure = o->plan.secure;  // docs/security.md
     settings.vendor_config = o->vendor_config;  // a progress line only where a person watches
+    settings.network = child.network;
+    if (mine) settings.own_vehicles = mine->vehicles;
+    if (mine && o->part > 0) {  // only this host's vehicles: the clock master, referee and recorder run on part 0
+      const FleetResult r = run_part(*plan, settings, stop);
+      if (!scratch.empty()) std::filesystem::remove_all(scratch);
+      std::printf("Part %zu: %s after %.2f s wall\n", o->part,
+                  r.end == FleetResult::End::completed ? "every vehicle left" : r.why.c_str(), r.wall_s);
+      for (const auto& line : r.vehicle_exits) std::printf("  %s\n", line.c_str());
+      context.exit_code = r.end == FleetResult::End::completed     ? 0
+                          : r.end == FleetResult::End::interrupted ? 4
+                          : r.end == FleetResult::End::setup_error ? 2
+                                                                   : 3;
+      return;
+    }
 
     fleet::RunJudge judge(*plan);
     const std::string trace_path = !o->trace.empty() ? o->trace

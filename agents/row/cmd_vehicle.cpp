@@ -53,6 +53,10 @@ void add_vehicle(CLI::App& app, Context& context) {
     config.participant_name = me.setup.id;
     config.vendor_config_file = o->vendor_config;
     if (o->plan.secure) use_security(*o->plan.secure, me.setup.id, config);  // docs/security.md
+    if (auto problem = apply_network(o->plan.network, me.vendor, config)) {  // docs/deployment.md
+      std::cerr << "row vehicle " << me.setup.id << ": " << *problem << '\n';
+      return;
+    }
     auto opened = transport::Transport::open(me.vendor, config);
     if (auto* e = std::get_if<transport::Error>(&opened)) {
       std::cerr << "row vehicle " << me.setup.id << ": " << e->message << '\n';

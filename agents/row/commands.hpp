@@ -17,5 +17,7 @@ void add_scenario(CLI::App& app, Context& context);
 void add_trace(CLI::App& app, Context& context);
 void add_security(CLI::App& app, Context& context);
 void add_experiment(CLI::App& app, Context& context);
+void add_conform(CLI::App& app, Context& context);
+void add_bench(CLI::App& app, Context& context);
 
 }  // namespace row::cli

@@ -1,9 +1,11 @@
 #include "fleet_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <thread>
 
 #include "children.hpp"
 #include "plan_options.hpp"
@@ -72,7 +74,73 @@ void run_realtime_observer(const scenario::Plan& plan, const FleetSettings& sett
   }
 }
 
+// The command line of vehicle i: `row vehicle --index=i` with the fleet's scenario flags.
+std::vector<std::string> vehicle_argv(const FleetSettings& settings, std::size_t i, long long epoch_ns) {
+  std::vector<std::string> argv{settings.self_exe, "vehicle", "--index=" + std::to_string(i),
+                                // A tick may wait for the loss bound (a silent vehicle) on top of the step bound.
+                                "--wait-bound=" + std::to_string((settings.step_bound + settings.loss_bound).count()),
+                                "--epoch-ns=" + std::to_string(epoch_ns)};
+  argv.insert(argv.end(), settings.vehicle_args.begin(), settings.vehicle_args.end());
+  return argv;
+}
+
+bool starts(const FleetSettings& settings, std::size_t i) {
+  if (!settings.spawn) return false;
+  if (!settings.own_vehicles) return true;
+  const auto& own = *settings.own_vehicles;
+  return std::find(own.begin(), own.end(), i) != own.end();
+}
+
+bool lane_change_outcome(const ChildExit& e) { return e.code == 0 || e.code == 10 || e.code == 11; }
+
 }  // namespace
+
+FleetResult run_part(const scenario::Plan& plan, const FleetSettings& settings, const std::atomic<bool>& stop) {
+  FleetResult result;
+  const auto started = Clock::now();
+  Children children;
+  const auto epoch_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                            (std::chrono::system_clock::now() + std::chrono::seconds{2}).time_since_epoch())
+                            .count();
+  for (std::size_t i = 0; i < plan.vehicles.size(); ++i) {
+    if (!starts(settings, i)) continue;
+    if (auto error = children.spawn(plan.vehicles[i].setup.id, vehicle_argv(settings, i, epoch_ns))) {
+      result.end = FleetResult::End::setup_error;
+      result.why = *error;
+      break;
+    }
+  }
+  std::vector<ChildExit> exits;
+  std::optional<Clock::time_point> first_exit;
+  const auto follow = settings.step_bound + settings.loss_bound + std::chrono::seconds{5};
+  while (result.end == FleetResult::End::completed && children.running() > 0) {
+    if (stop.load()) {
+      result.end = FleetResult::End::interrupted;
+      result.why = "interrupted";
+      break;
+    }
+    for (auto& e : children.poll()) exits.push_back(std::move(e));
+    if (!exits.empty() && !first_exit) first_exit = Clock::now();
+    if (first_exit && Clock::now() - *first_exit > follow) {
+      result.end = FleetResult::End::stalled;
+      result.why = std::to_string(children.running()) + " vehicles still running " +
+                   std::to_string(follow.count()) + " ms after the first one left";
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds{100});
+  }
+  for (auto& e : children.end_all(std::chrono::milliseconds{2000})) exits.push_back(std::move(e));
+  for (const auto& e : exits) {
+    if (lane_change_outcome(e)) continue;
+    result.vehicle_exits.push_back(e.describe());
+    if (result.end == FleetResult::End::completed) {
+      result.end = FleetResult::End::vehicle_failed;
+      result.why = "vehicle " + e.describe();
+    }
+  }
+  result.wall_s = std::chrono::duration<double>(Clock::now() - started).count();
+  return result;
+}
 
 FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings, const std::atomic<bool>& stop,
                       const fleet::StepSink& on_step, const std::function<const fleet::StepObserver*()>&) {
@@ -98,7 +166,13 @@ FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings,
   config.participant_name = "fleet";
   config.vendor_config_file = settings.vendor_config;
   if (settings.secure) use_security(*settings.secure, "fleet", config);  // docs/security.md
-  auto opened = transport::Transport::open(plan.vendor == "mixed" ? "cyclonedds" : plan.vendor, config);
+  const std::string vendor = plan.vendor == "mixed" ? "cyclonedds" : plan.vendor;
+  if (auto problem = apply_network(settings.network, vendor, config)) {  // docs/deployment.md
+    result.end = FleetResult::End::setup_error;
+    result.why = *problem;
+    return finish(result);
+  }
+  auto opened = transport::Transport::open(vendor, config);
   if (auto* e = std::get_if<transport::Error>(&opened)) {
     result.end = FleetResult::End::setup_error;
     result.why = e->message;
@@ -116,13 +190,9 @@ FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings,
   const auto epoch = std::chrono::system_clock::now() + std::chrono::seconds{2};
   const auto epoch_ns =
       std::chrono::duration_cast<std::chrono::nanoseconds>(epoch.time_since_epoch()).count();
-  for (std::size_t i = 0; settings.spawn && i < plan.vehicles.size(); ++i) {
-    std::vector<std::string> argv{settings.self_exe, "vehicle", "--index=" + std::to_string(i),
-                                  // A tick may wait for the loss bound (a silent vehicle) on top of the step bound.
-                                  "--wait-bound=" + std::to_string((settings.step_bound + settings.loss_bound).count()),
-                                  "--epoch-ns=" + std::to_string(epoch_ns)};
-    argv.insert(argv.end(), settings.vehicle_args.begin(), settings.vehicle_args.end());
-    if (auto error = children.spawn(plan.vehicles[i].setup.id, argv)) {
+  for (std::size_t i = 0; i < plan.vehicles.size(); ++i) {
+    if (!starts(settings, i)) continue;
+    if (auto error = children.spawn(plan.vehicles[i].setup.id, vehicle_argv(settings, i, epoch_ns))) {
       result.end = FleetResult::End::setup_error;
       result.why = *error;
       children.end_all(std::chrono::milliseconds{2000});
@@ -169,6 +239,11 @@ FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings,
       if (!tick) break;
       now = tick->time;
       t.publish(*tick, now);
+      if (tick->step == 0) {  // every vehicle has heard every other's initial state: discovery is over
+        result.ready_s = std::chrono::duration<double>(Clock::now() - started).count();
+        std::printf("Join: all %zu vehicles ready after %.2f s wall\n", ids.size(), *result.ready_s);
+        std::fflush(stdout);
+      }
     }
     if (master.awaited() != awaited) {
       awaited = master.awaited();

@@ -24,6 +24,10 @@ struct FleetSettings {
   bool spawn = true;                           ///< false: the vehicles are started elsewhere (containers, hosts)
   std::string vendor_config;                   ///< the fleet participant's vendor XML; empty: loopback only
   std::optional<std::string> secure;           ///< --secure DIR: DDS Security, the fleet's identity "fleet"
+  std::optional<std::string> network;          ///< --network SPEC for the fleet's participant; none: loopback
+  /// --hosts: the indices into Plan::vehicles this host starts (the clock master still waits for every vehicle);
+  /// nullopt: all of them.
+  std::optional<std::vector<std::size_t>> own_vehicles;
   /// A vehicle whose report of a step has not come within this, while others' did, is lost: the run goes on
   /// without it. (When nobody reports, the run has stalled: step_bound.)
   std::chrono::milliseconds loss_bound{5000};
@@ -35,8 +39,16 @@ struct FleetResult {
   std::vector<std::string> vehicle_exits;  ///< one line per vehicle process that did not exit 0
   std::vector<fleet::LostVehicle> lost;    ///< vehicles the run went on without
   fleet::Step steps = 0;                   ///< steps completed
+  std::optional<double> ready_s;           ///< lockstep: wall s from the start until every vehicle was ready
   double wall_s = 0.0;
 };
+
+/// @brief One host's share of a fleet split over hosts (`row fleet --hosts FILE --part K`, K > 0): starts the
+/// vehicles of settings.own_vehicles and supervises them until they exit (after the clock master's closing tick, or
+/// when they lose the clock), with no clock master, referee or recorder of its own. Once one has exited, the others
+/// must follow within the vehicles' wait bound plus 5 s, or they are ended. Every child is reaped before this
+/// returns. @return completed when every vehicle exited 0, 10 or 11; vehicle_failed (with their exits) otherwise.
+FleetResult run_part(const scenario::Plan& plan, const FleetSettings& settings, const std::atomic<bool>& stop);
 
 /// @brief Runs `plan` as a fleet of processes (or in-process for vendor "inproc"), calling `on_step` for each
 /// completed step. Every child is ended and reaped before this returns, on every path.

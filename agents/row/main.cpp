@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   row::cli::add_trace(app, context);
   row::cli::add_security(app, context);
   row::cli::add_experiment(app, context);
+  row::cli::add_conform(app, context);
+  row::cli::add_bench(app, context);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

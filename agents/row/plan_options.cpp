@@ -4,6 +4,8 @@
 #include <iostream>
 #include <set>
 
+#include "row/transport/network_config.hpp"
+
 namespace row::cli {
 
 void PlanOptions::add_to(CLI::App& cmd, bool scenario_positional) {
@@ -19,6 +21,14 @@ void PlanOptions::add_to(CLI::App& cmd, bool scenario_positional) {
   cmd.add_option("--flow", flow, "traffic flow, veh/h, of every traffic block")->check(CLI::Range(10.0, 5000.0));
   cmd.add_option("--until", until, "run length, simulated s")->check(CLI::Range(0.1, 86400.0));
   cmd.add_option("--domain", domain, "DDS domain id (overrides the scenario)")->check(CLI::Range(0, 232));
+  cmd.add_option("--network", network,
+                 "how participants reach other hosts: loopback (default), interface:NAME (multicast), "
+                 "peers:ADDR,...@NAME (unicast), discovery-server:ADDR:PORT@NAME (Fast DDS); docs/deployment.md")
+      ->check([](const std::string& spec) {
+        const auto parsed = transport::parse_network(spec);
+        const auto* e = std::get_if<transport::Error>(&parsed);
+        return e ? e->message : std::string{};
+      });
   cmd.add_option("--secure", secure, "DDS Security (authentication, access control, encryption) with the files of "
                                      "`row security init DIR`; single-vendor fleets only (docs/security.md)");
 }
@@ -43,6 +53,7 @@ std::vector<std::string> PlanOptions::as_args() const {
   if (until) a.push_back("--until=" + std::to_string(*until));
   if (domain) a.push_back("--domain=" + std::to_string(*domain));
   if (secure) a.push_back("--secure=" + *secure);
+  if (network) a.push_back("--network=" + *network);
   return a;
 }
 
@@ -60,6 +71,15 @@ std::optional<scenario::Plan> PlanOptions::load(const char* command) const {
     return std::nullopt;
   }
   return plan;
+}
+
+std::optional<std::string> apply_network(const std::optional<std::string>& spec, const std::string& vendor,
+                                         transport::BackendConfig& config) {
+  if (!spec) return std::nullopt;
+  const auto parsed = transport::parse_network(*spec);
+  if (const auto* e = std::get_if<transport::Error>(&parsed)) return e->message;
+  if (auto e = transport::use_network(std::get<transport::NetworkSettings>(parsed), vendor, config)) return e->message;
+  return std::nullopt;
 }
 
 void use_security(const std::string& dir, const std::string& identity, transport::BackendConfig& config) {

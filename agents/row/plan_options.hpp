@@ -20,6 +20,7 @@ struct PlanOptions {
   std::optional<double> until;
   std::optional<int> domain;
   std::optional<std::string> secure;  ///< --secure DIR: DDS Security with the files of `row security init DIR`
+  std::optional<std::string> network;  ///< --network SPEC (row/transport/network_config.hpp); none: loopback
 
   void add_to(CLI::App& cmd, bool scenario_positional);
   scenario::Overrides overrides() const;
@@ -34,6 +35,11 @@ struct PlanOptions {
 /// `row security init DIR` (DIR/ca_cert.pem, DIR/governance.p7s, DIR/<identity>/{cert,key}.pem, permissions.p7s),
 /// and its writers in the partition named after it, the only one its permissions allow.
 void use_security(const std::string& dir, const std::string& identity, transport::BackendConfig& config);
+
+/// @brief The vendor XML of `--network SPEC` (a spec add_to() has checked) for a participant of `vendor`, in
+/// `config.vendor_config_text`. @return why it cannot be made (e.g. Cyclone DDS and a discovery server), or nullopt.
+std::optional<std::string> apply_network(const std::optional<std::string>& spec, const std::string& vendor,
+                                         transport::BackendConfig& config);
 
 /// @return why `plan` cannot run with DDS Security, or nullopt: in-process vendor, or vendors mixed (a Fast DDS
 ///         participant that starts the handshake with a Cyclone DDS one fails: cyclonedds #701, #1547, Fast-DDS #3259).

@@ -50,6 +50,19 @@ class MergeWithoutNegotiation final : public FaultAgent {
   bool done_ = false;
 };
 
+/// A merging vehicle that moves into the lane it asked for `start_after` after its request, answered or not.
+class MergeBeforeAnswer final : public FaultAgent {
+ public:
+  explicit MergeBeforeAnswer(const FaultSetup& s) : setup_(s) {}
+  void filter(Time now, const VehicleState& self, std::vector<Message>& outbox) override;
+  std::optional<LaneIndex> lane_change(Time now, const VehicleState& self) override;
+
+ private:
+  FaultSetup setup_;
+  std::optional<std::pair<Time, LaneIndex>> asked_;  // when the first request went out, and for which lane
+  bool done_ = false;
+};
+
 class Silent final : public FaultAgent {
  public:
   bool shows_silent_answers() const noexcept override { return false; }

@@ -24,6 +24,7 @@ const char* to_string(FaultKind k) noexcept {
     case FaultKind::malformed_samples: return "malformed_samples";
     case FaultKind::crash: return "crash";
     case FaultKind::freeze: return "freeze";
+    case FaultKind::merge_before_answer: return "merge_before_answer";
   }
   return "unknown";
 }
@@ -49,6 +50,7 @@ std::unique_ptr<FaultAgent> make_fault_agent(const FaultSetup& setup, const Vehi
     case FaultKind::malformed_samples: return std::make_unique<MalformedSamples>(self);
     case FaultKind::crash: return std::make_unique<CrashOrFreeze>(setup, self, Liveness::crashed);
     case FaultKind::freeze: return std::make_unique<CrashOrFreeze>(setup, self, Liveness::frozen);
+    case FaultKind::merge_before_answer: return std::make_unique<MergeBeforeAnswer>(setup);
   }
   return nullptr;
 }

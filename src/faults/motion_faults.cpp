@@ -1,5 +1,5 @@
 // The faults that bend a vehicle's motion: f2 accelerating after consent (6.2.1), f1 closing in early (Fig 14),
-// V_b merging without negotiation (6.2.2).
+// V_b merging without negotiation (6.2.2), a merging vehicle that moves before the answer.
 #include <algorithm>
 
 #include "agents.hpp"
@@ -64,6 +64,18 @@ std::optional<LaneIndex> MergeWithoutNegotiation::lane_change(Time now, const Ve
   }
   done_ = true;
   return setup_.target_lane;
+}
+
+void MergeBeforeAnswer::filter(Time now, const VehicleState&, std::vector<Message>& outbox) {
+  for (const auto& m : outbox) {
+    if (const auto* r = std::get_if<MergeRequest>(&m); r && !asked_) asked_ = std::make_pair(now, r->target_lane);
+  }
+}
+
+std::optional<LaneIndex> MergeBeforeAnswer::lane_change(Time now, const VehicleState& self) {
+  if (done_ || !asked_ || now < asked_->first + setup_.start_after || self.lane == asked_->second) return std::nullopt;
+  done_ = true;
+  return asked_->second;
 }
 
 }  // namespace row::faults

@@ -47,6 +47,8 @@ struct Tally {
       case MergePhase::aborted:
         if (m.outcome != "completed") m.outcome = "aborted";
         break;
+      case MergePhase::declined:  // a negotiation that ended without a move: the outcome so far stands
+        break;
     }
   }
 };

@@ -40,3 +40,27 @@ if(ROW_WITH_CYCLONEDDS)
   set_tests_properties(transport_packet_loss.cyclonedds PROPERTIES LABELS "transport;cyclonedds" TIMEOUT 300
                        RESOURCE_LOCK dds SKIP_RETURN_CODE 77)
 endif()
+
+# The --network spec (network_config.hpp): parsing and the generated XML as ctest tests of their own; the Exchange
+# cases (two participants find each other over the generated XML on loopback) one by one through scripts/netns-run,
+# each with a domain id of its own.
+add_executable(test_network_config test_network_config.cpp)
+target_link_libraries(test_network_config PRIVATE row::transport GTest::gtest)
+row_set_warnings(test_network_config)
+gtest_discover_tests(test_network_config TEST_FILTER "-OnLoopback/*" DISCOVERY_TIMEOUT 30
+                     PROPERTIES LABELS transport TIMEOUT 60)
+function(row_add_network_exchange case vendor domain)
+  add_test(NAME transport_network_config.${case}
+           COMMAND ${_netns} $<TARGET_FILE:test_network_config> --domain=${domain}
+                   --gtest_filter=OnLoopback/Exchange.TwoParticipantsCarryAState/${case})
+  set_tests_properties(transport_network_config.${case} PROPERTIES LABELS "transport;multihost;${vendor}"
+                       TIMEOUT 60 RESOURCE_LOCK dds PASS_REGULAR_EXPRESSION "PASSED  \\] 1 test\\.")
+endfunction()
+if(ROW_WITH_CYCLONEDDS)
+  row_add_network_exchange(cyclonedds_interface cyclonedds 191)
+  row_add_network_exchange(cyclonedds_peers cyclonedds 192)
+endif()
+if(ROW_WITH_FASTDDS)
+  row_add_network_exchange(fastdds_interface fastdds 193)
+  row_add_network_exchange(fastdds_peers fastdds 194)
+endif()

@@ -36,8 +36,11 @@ enum class FaultKind : std::uint8_t {
   crash,
   /// `start_after` after the first request addressed to it, it stops publishing but stays alive.
   freeze,
+  /// A merging vehicle that starts its lateral move `start_after` after it sent a request, without waiting for the
+  /// answer or the end of the feedback window (the conformance kit's "merges early", docs/conformance.md).
+  merge_before_answer,
 };
-inline constexpr FaultKind last_fault_kind = FaultKind::freeze;
+inline constexpr FaultKind last_fault_kind = FaultKind::merge_before_answer;
 const char* to_string(FaultKind k) noexcept;
 /// @return the kind named `name` (as to_string writes it), if any.
 std::optional<FaultKind> fault_kind_from(std::string_view name) noexcept;

@@ -95,6 +95,9 @@ struct BackendConfig {
   int domain_id = 0;                   ///< DDS domain; tests use one of their own each.
   std::string participant_name;        ///< Usually the vehicle id; shown in vendor diagnostics.
   std::string vendor_config_file;      ///< A vendor XML file; empty: the shipped loopback-only default.
+  /// A vendor XML document itself (network_config.hpp writes it from `--network`); when set it is used instead
+  /// of vendor_config_file and of the shipped default.
+  std::string vendor_config_text;
   std::vector<Topic> subscriptions;    ///< Topics to read; empty: every topic.
   /// Writer liveliness lease on the vehicle_state topic: a peer whose process dies or freezes is reported lost
   /// (PeerEvent{alive=false}) within about this time.

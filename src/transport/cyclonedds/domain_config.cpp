@@ -6,6 +6,7 @@
 namespace row::transport::cyclonedds {
 
 std::variant<std::string, Error> domain_config_xml(const BackendConfig& config) {
+  if (!config.vendor_config_text.empty()) return config.vendor_config_text;  // generated: network_config.hpp
   if (config.vendor_config_file.empty()) {
     return std::string{default_config_xml};
   }

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstring>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <mutex>
 #include <optional>
 #include <string>
 
@@ -24,6 +25,20 @@ bool find_profile(dds::DomainParticipantFactory& factory, dds::DomainParticipant
 std::variant<dds::DomainParticipantQos, Error> load_profile(const BackendConfig& config) {
   dds::DomainParticipantFactory* factory = dds::DomainParticipantFactory::get_instance();
   dds::DomainParticipantQos qos;
+  if (!config.vendor_config_text.empty()) {  // generated from --network (network_config.hpp)
+    // The registry is process-wide and refuses a second "row_participant": load a text once, and only one.
+    static std::mutex mutex;
+    static std::optional<std::string> loaded;
+    const std::lock_guard<std::mutex> lock(mutex);
+    const auto& text = config.vendor_config_text;
+    if (!loaded && factory->load_XML_profiles_string(text.c_str(), text.size()) == ReturnCode::RETCODE_OK) {
+      loaded = text;
+    }
+    if (loaded == text && find_profile(*factory, qos)) return qos;
+    return Error{Status::invalid_argument,
+                 "fastdds: the network profile did not load: a process takes one network configuration, and none "
+                 "after a participant with the loopback default"};
+  }
   if (config.vendor_config_file.empty()) {
     if (find_profile(*factory, qos)) return qos;
     // Loading twice would add the profile twice (an error logged by Fast DDS): load only when it is missing.

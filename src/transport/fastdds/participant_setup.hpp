@@ -15,7 +15,8 @@ extern const char* const default_profile_xml;
 /// The participant profile the backend takes from the loaded XML, in the shipped file and in a user's file alike.
 inline constexpr const char* participant_profile_name = "row_participant";
 
-/// @brief Loads the participant profile: from the compiled-in loopback configuration when
+/// @brief Loads the participant profile: from `config.vendor_config_text` when set (the XML network_config.hpp
+/// generates; loaded into the registry, so once per process), else from the compiled-in loopback configuration when
 /// `config.vendor_config_file` is empty (loaded into Fast DDS's process-wide profile registry once), otherwise from
 /// that file. Then sets the participant name to `config.participant_name` and gives a multicast initial peer
 /// without a port the domain's discovery multicast port (Fast DDS 2.9.1 would give it the unicast ports of the
