@@ -8,10 +8,13 @@ set_tests_properties(experiment.same_csv_any_threads PROPERTIES LABELS core TIME
                      PASS_REGULAR_EXPRESSION "identical CSV files on 1 and 2 threads")
 
 if(ROW_WITH_CYCLONEDDS)
-  # Domain ids 130-139 are this directory's.
+  # Domain ids 130-139 are this directory's. Trials 17-23 at 1200 veh/h: every arm once or twice, a lane change
+  # after several rejected requests (trial 21), about 250 simulated seconds in all; the 50-trial sample is a
+  # documented command (docs/experiments.md), the first 10 trials alone hold 900 simulated seconds.
   add_test(NAME experiment.fleet_sample.cyclonedds
-           COMMAND ${PROJECT_SOURCE_DIR}/scripts/netns-run ${CMAKE_CURRENT_SOURCE_DIR}/fleet_sample.sh $<TARGET_FILE:row>
-                   130 10)
+           COMMAND ${CMAKE_COMMAND} -E env FIRST=17
+                   ${PROJECT_SOURCE_DIR}/scripts/netns-run ${CMAKE_CURRENT_SOURCE_DIR}/fleet_sample.sh $<TARGET_FILE:row>
+                   130 24)
   set_tests_properties(experiment.fleet_sample.cyclonedds PROPERTIES LABELS "transport;fleet;cyclonedds"
                        TIMEOUT 1200 RESOURCE_LOCK dds PASS_REGULAR_EXPRESSION "same outcome in-process and over")
 endif()
