@@ -24,7 +24,7 @@ std::optional<std::string> Children::spawn(const std::string& name, const std::v
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, args[0], nullptr, nullptr, args.data(), environ);
+  const int rc = posix_spawnp(&pid, args[0], nullptr, nullptr, args.data(), environ);
   if (rc != 0) return "cannot start " + name + ": " + std::strerror(rc);
   running_.push_back({name, pid});
   return std::nullopt;
@@ -86,6 +86,20 @@ std::vector<pid_t> Children::pids() const {
   std::vector<pid_t> out;
   for (const auto& c : running_) out.push_back(c.pid);
   return out;
+}
+
+std::optional<std::string> run_to_completion(const std::string& name, const std::vector<std::string>& argv,
+                                             std::chrono::milliseconds bound) {
+  Children child;
+  if (auto error = child.spawn(name, argv)) return error;
+  const std::vector<ChildExit> exits = child.wait_all(bound);
+  if (exits.empty()) {
+    child.end_all(std::chrono::milliseconds{2000});
+    return name + " did not finish within " + std::to_string(bound.count() / 1000) + " s and was ended";
+  }
+  const ChildExit& e = exits.front();
+  if (e.signal != 0 || e.code != 0) return e.describe();
+  return std::nullopt;
 }
 
 }  // namespace row::cli

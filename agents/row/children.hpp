@@ -1,5 +1,6 @@
 #pragma once
-// The processes `row fleet` starts: spawned by posix_spawn, tracked by pid, ended by pid and always reaped.
+// The processes `row` starts (a fleet's vehicles, gnuplot): spawned by posix_spawnp, tracked by pid, ended by pid and
+// always reaped.
 #include <sys/types.h>
 
 #include <chrono>
@@ -25,7 +26,7 @@ class Children {
   /// Ends (SIGTERM, then SIGKILL after a bound) and reaps every child still running.
   ~Children();
 
-  /// @return the pid, or an error message.
+  /// Starts argv[0] (a path, or a name looked up in PATH) with `argv`. @return std::nullopt, or an error message.
   std::optional<std::string> spawn(const std::string& name, const std::vector<std::string>& argv);
   /// Reaps children that have exited, without blocking. @return their exits.
   std::vector<ChildExit> poll();
@@ -45,5 +46,10 @@ class Children {
   };
   std::vector<Running> running_;
 };
+
+/// Runs argv[0] (a path, or a name looked up in PATH) to its end, for at most `bound`; past it the program is ended
+/// (SIGTERM, then SIGKILL) and reaped. @return std::nullopt when it exited with code 0, otherwise why not.
+std::optional<std::string> run_to_completion(const std::string& name, const std::vector<std::string>& argv,
+                                             std::chrono::milliseconds bound);
 
 }  // namespace row::cli

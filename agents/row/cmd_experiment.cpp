@@ -1,11 +1,8 @@
 // row experiment: the experiments of Section 5 (Fig 9, Fig 10) and Section 6.3 (Table 2, and a transport-loss sweep)
 // on every core, their CSV files and plots, the comparison with the paper, and any one trial as a scenario for
 // `row fleet`.
-#include <spawn.h>
-#include <sys/wait.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -16,16 +13,18 @@
 #include <optional>
 #include <sstream>
 
+#include "children.hpp"
 #include "commands.hpp"
 #include "row/experiment/failure.hpp"
 #include "row/experiment/lane_change.hpp"
 #include "row/experiment/report.hpp"
 #include "row/experiment/trial_scenario.hpp"
 
-extern char** environ;
-
 namespace row::cli {
 namespace {
+
+/// How long gnuplot may take to draw one figure.
+constexpr std::chrono::milliseconds gnuplot_bound{120000};
 
 namespace fs = std::filesystem;
 namespace ex = row::experiment;
@@ -56,21 +55,6 @@ std::vector<double> parse_list(const std::string& text) {
   return out;
 }
 
-std::optional<std::string> run_gnuplot(const std::string& script) {
-  std::string program = "gnuplot";
-  std::string arg = script;
-  char* argv[] = {program.data(), arg.data(), nullptr};
-  pid_t pid = 0;
-  const int spawned = ::posix_spawnp(&pid, "gnuplot", nullptr, nullptr, argv, environ);
-  if (spawned != 0) return std::string("cannot run gnuplot: ") + std::strerror(spawned);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) return std::string("waiting for gnuplot: ") + std::strerror(errno);
-  }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return std::string("gnuplot failed on ") + script;
-  return std::nullopt;
-}
-
 bool write_file(const fs::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   out << text;
@@ -91,7 +75,7 @@ std::optional<std::string> read_file(const fs::path& path) {
 bool plot(const fs::path& dir, const std::string& name, const std::string& script) {
   const fs::path gp = dir / (name + ".gp");
   if (!write_file(gp, script)) return false;
-  if (auto error = run_gnuplot(gp.string())) {
+  if (auto error = run_to_completion("gnuplot", {"gnuplot", gp.string()}, gnuplot_bound)) {
     std::cerr << "row experiment: " << *error << '\n';
     return false;
   }
@@ -176,6 +160,15 @@ double since(std::chrono::steady_clock::time_point started) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 }
 
+/// The runner's options for `o`: `workers` threads, the base seed, progress reported to `progress`.
+ex::RunnerOptions runner_options(const Options& o, unsigned workers, ex::StderrProgress& progress) {
+  ex::RunnerOptions options;
+  options.threads = workers;
+  options.base_seed = o.seed;
+  options.progress = &progress;
+  return options;
+}
+
 /// Table 2 (Section 6.3): DIR/table2.csv and a table on stdout. @return false when the file could not be written.
 bool run_table2(const Options& o) {
   sim::FailureTrialSetup base;
@@ -192,10 +185,7 @@ bool run_table2(const Options& o) {
     return std::string(points[i].strategy == StrategyKind::rss ? "rss" : "new") + " at " +
            std::to_string(static_cast<int>(points[i].flow_veh_h)) + " veh/h";
   });
-  ex::RunnerOptions options;
-  options.threads = workers;
-  options.base_seed = o.seed;
-  options.progress = &progress;
+  const ex::RunnerOptions options = runner_options(o, workers, progress);
   const auto started = std::chrono::steady_clock::now();
   const auto results = ex::run_failures(base, points, o.trials, options);
   const double wall = since(started);
@@ -226,10 +216,7 @@ bool run_loss_sweep(const Options& o) {
     return ex::label(points[i].arm) + " loss " + std::to_string(static_cast<int>(std::lround(100 * points[i].loss))) +
            " %";
   });
-  ex::RunnerOptions options;
-  options.threads = workers;
-  options.base_seed = o.seed;
-  options.progress = &progress;
+  const ex::RunnerOptions options = runner_options(o, workers, progress);
   const auto started = std::chrono::steady_clock::now();
   const auto results = ex::run_loss(base, points, o.trials, options);
   const double wall = since(started);
@@ -311,13 +298,10 @@ int run_experiments(const Options& o, bool fig9, bool fig10, bool table2 = false
   ex::StderrProgress progress("row experiment", [&](std::size_t i) {
     return ex::label(points[i].arm) + " at " + std::to_string(static_cast<int>(points[i].flow_veh_h)) + " veh/h";
   });
-  ex::RunnerOptions options;
-  options.threads = workers;
-  options.base_seed = o.seed;
-  options.progress = &progress;
+  const ex::RunnerOptions options = runner_options(o, workers, progress);
   const auto started = std::chrono::steady_clock::now();
   const ex::LaneChangeResults results = ex::run_lane_change(base, points, o.trials, options);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const double wall = since(started);
   std::size_t collisions = 0;
   for (const auto& t : results.outcomes) collisions += t.collided ? 1 : 0;
   std::printf("ran %zu trials in %.1f s wall (%.2f ms a trial on %u threads); %zu collisions\nwrote:\n",

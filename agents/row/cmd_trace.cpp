@@ -1,23 +1,24 @@
 // row trace summary|blame|plot FILE: what a trace file says (docs/trace.md).
-#include <spawn.h>
-#include <sys/wait.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 
+#include "children.hpp"
 #include "commands.hpp"
 #include "row/trace/plot.hpp"
 #include "row/trace/summary.hpp"
 #include "row/trace/trace.hpp"
 
-extern char** environ;
-
 namespace row::cli {
 namespace {
+
+/// How long gnuplot may take to draw one figure.
+constexpr std::chrono::milliseconds gnuplot_bound{120000};
 
 namespace fs = std::filesystem;
 
@@ -55,22 +56,6 @@ class TempDir {
  private:
   std::string path_;
 };
-
-/// @return std::nullopt when gnuplot ran `script` and exited 0, otherwise why not.
-std::optional<std::string> run_gnuplot(const std::string& script) {
-  std::string program = "gnuplot";
-  std::string arg = script;
-  char* argv[] = {program.data(), arg.data(), nullptr};
-  pid_t pid = 0;
-  const int spawned = ::posix_spawnp(&pid, "gnuplot", nullptr, nullptr, argv, environ);
-  if (spawned != 0) return std::string("cannot run gnuplot: ") + std::strerror(spawned);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) return std::string("waiting for gnuplot: ") + std::strerror(errno);
-  }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return std::string("gnuplot failed on the generated script");
-  return std::nullopt;
-}
 
 /// @return true when the script and every data file were written.
 bool write_files(const std::string& script, const std::string& dir, const trace::PlotFiles& files) {
@@ -110,7 +95,7 @@ int plot(const std::string& file, std::string out) {
   }
   std::error_code ec;
   fs::remove(out, ec);
-  if (auto why = run_gnuplot(script)) {
+  if (auto why = run_to_completion("gnuplot", {"gnuplot", script}, gnuplot_bound)) {
     std::cerr << "row trace plot: " << *why << '\n';
     return exit_failed;
   }
