@@ -186,8 +186,9 @@ TEST_F(Security, InitMakesEveryFileAndSignsThem) {
       EXPECT_TRUE(fs::exists(g_keys.fleet / id / f)) << id << "/" << f;
     }
   }
-  std::ifstream permissions(g_keys.fleet / "car1" / "permissions.xml");
-  const std::string text{std::istreambuf_iterator<char>(permissions), {}};
+  std::ostringstream permissions;
+  permissions << std::ifstream(g_keys.fleet / "car1" / "permissions.xml").rdbuf();
+  const std::string text = permissions.str();
   EXPECT_NE(text.find("<subject_name>CN=car1,O=row,C=NL</subject_name>"), std::string::npos);  // no spaces
   EXPECT_NE(text.find("<partition>car1</partition>"), std::string::npos);
   std::string out;
@@ -204,41 +205,45 @@ TEST_F(Security, SecureVehiclesHearEachOther) {
   EXPECT_EQ(r["refused"], 0);
 }
 
-// An outsider with no certificate: a plain participant. It must neither hear the fleet nor be heard by it.
-TEST_F(Security, AParticipantWithoutCertificateGetsNothingAndIsNotHeard) {
-  Probe listener("nocert_fleet_listener", {"--role=listener", "--id=car2", secure(g_keys.fleet), "--limit=8"});
-  Probe talker("nocert_fleet_talker", {"--role=talker", "--id=car1", secure(g_keys.fleet), "--limit=7"});
-  Probe eavesdropper("nocert_listener", {"--role=listener", "--id=spy", "--limit=8"});
-  Probe intruder("nocert_talker", {"--role=talker", "--id=car3", "--limit=7"});
+/// An outsider pair: its listener's and its talker's ids, and the security flag they run with ("" for none).
+struct Outsiders {
+  std::string listener_id;
+  std::string talker_id;
+  std::string secure_flag;
+};
+
+/// Runs a fleet pair (listener car2, talker `fleet_talker`, both with the fleet's keys) beside `outsiders`, all four
+/// at once; each pair must hear itself and neither must hear the other. `tag` names the probes.
+void expect_pairs_apart(const std::string& tag, const std::string& fleet_talker, const Outsiders& outsiders) {
+  auto with_flag = [&](std::vector<std::string> args) {
+    if (!outsiders.secure_flag.empty()) args.push_back(outsiders.secure_flag);
+    return args;
+  };
+  Probe listener(tag + "_fleet_listener", {"--role=listener", "--id=car2", secure(g_keys.fleet), "--limit=8"});
+  Probe talker(tag + "_fleet_talker", {"--role=talker", "--id=" + fleet_talker, secure(g_keys.fleet), "--limit=7"});
+  Probe eavesdropper(tag + "_listener", with_flag({"--role=listener", "--id=" + outsiders.listener_id, "--limit=8"}));
+  Probe intruder(tag + "_talker", with_flag({"--role=talker", "--id=" + outsiders.talker_id, "--limit=7"}));
   ASSERT_EQ(talker.wait(kBound), 0) << talker.output();
   ASSERT_EQ(intruder.wait(kBound), 0) << intruder.output();
   ASSERT_EQ(listener.wait(kBound), 0) << listener.output();
   ASSERT_EQ(eavesdropper.wait(kBound), 0) << eavesdropper.output();
   auto fleet = listener.result();
   auto spy = eavesdropper.result();
-  EXPECT_GT(fleet["from_car1"], 20) << "the fleet itself must work, or the zeros below prove nothing";
-  EXPECT_EQ(fleet["from_car3"], 0) << listener.output();
-  EXPECT_GT(spy["from_car3"], 20) << "the outsiders hear each other: the eavesdropper works";
-  EXPECT_EQ(spy["from_car1"], 0) << eavesdropper.output();
+  EXPECT_GT(fleet["from_" + fleet_talker], 20) << "the fleet itself must work, or the zeros below prove nothing";
+  EXPECT_EQ(fleet["from_" + outsiders.talker_id], 0) << listener.output();
+  EXPECT_GT(spy["from_" + outsiders.talker_id], 20) << "the outsiders hear each other: the eavesdropper works";
+  EXPECT_EQ(spy["from_" + fleet_talker], 0) << eavesdropper.output();
   EXPECT_EQ(spy["refused"], 0);
+}
+
+// An outsider with no certificate: a plain participant. It must neither hear the fleet nor be heard by it.
+TEST_F(Security, AParticipantWithoutCertificateGetsNothingAndIsNotHeard) {
+  expect_pairs_apart("nocert", "car1", Outsiders{"spy", "car3", ""});
 }
 
 // An outsider with a certificate of another CA (even one that says CN=car1): authentication fails both ways.
 TEST_F(Security, AParticipantWithAnotherCasCertificateGetsNothingAndIsNotHeard) {
-  Probe listener("otherca_fleet_listener", {"--role=listener", "--id=car2", secure(g_keys.fleet), "--limit=8"});
-  Probe talker("otherca_fleet_talker", {"--role=talker", "--id=car3", secure(g_keys.fleet), "--limit=7"});
-  Probe eavesdropper("otherca_listener", {"--role=listener", "--id=car1", secure(g_keys.other), "--limit=8"});
-  Probe intruder("otherca_talker", {"--role=talker", "--id=car9", secure(g_keys.other), "--limit=7"});
-  ASSERT_EQ(talker.wait(kBound), 0) << talker.output();
-  ASSERT_EQ(intruder.wait(kBound), 0) << intruder.output();
-  ASSERT_EQ(listener.wait(kBound), 0) << listener.output();
-  ASSERT_EQ(eavesdropper.wait(kBound), 0) << eavesdropper.output();
-  auto fleet = listener.result();
-  auto spy = eavesdropper.result();
-  EXPECT_GT(fleet["from_car3"], 20) << "the fleet itself must work, or the zeros below prove nothing";
-  EXPECT_EQ(fleet["from_car9"], 0) << listener.output();
-  EXPECT_GT(spy["from_car9"], 20) << "the outsiders (one CA) hear each other: the eavesdropper works";
-  EXPECT_EQ(spy["from_car3"], 0) << eavesdropper.output();
+  expect_pairs_apart("otherca", "car3", Outsiders{"car1", "car9", secure(g_keys.other)});
 }
 
 // A vehicle of the fleet cannot publish in another vehicle's partition: its own permissions refuse the writer.
