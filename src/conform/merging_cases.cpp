@@ -1,6 +1,8 @@
 // The cases in which the IUT is the merging vehicle and the kit plays f2 (docs/protocol.md Sections 2 and 4).
 #include "merging_cases.hpp"
 
+#include <variant>
+
 #include "case_steps.hpp"
 #include "row/conform/cases.hpp"
 
@@ -115,6 +117,27 @@ Verdict no_request(const Counterpart& kit) {
                       seconds_text(kit.now()) + ")" + statuses_seen(kit));
 }
 
+/// The IUT asked f2, f2 consented (to every request until the move) and the IUT started its lateral move.
+struct ConsentedMove {
+  MergeRequest request;                    ///< the request consented last, the one the move follows
+  std::pair<Time, VehicleState> move;      ///< the first state of the move
+};
+
+/// The opening of every case that needs a consented move: wait for the IUT's first act, consent until it moves.
+/// @return the move, or the verdict that ends the case (moved unasked: fail; no request or no move: inconclusive).
+std::variant<ConsentedMove, Verdict> consented_move(Counterpart& kit) {
+  const FirstAct act = await_first_act(kit);
+  if (auto f = moved_unasked(kit, act)) return *f;
+  if (!act.request) return no_request(kit);
+  const auto consented = consent_until_move(kit, act.request->second);
+  const auto move = kit.peer_move_start();
+  if (!consented || !move) {
+    return inconclusive("no lateral move within the window after f2's consents (a recheck may decline)" +
+                        statuses_seen(kit));
+  }
+  return ConsentedMove{*consented, *move};
+}
+
 }  // namespace
 
 bool merging_ready(Counterpart& kit, Verdict& not_ready) {
@@ -193,26 +216,19 @@ Verdict aborts_on_lost_stream(Counterpart& kit) {
 }
 
 Verdict reports_started_completed(Counterpart& kit) {
-  const FirstAct act = await_first_act(kit);
-  if (auto f = moved_unasked(kit, act)) return *f;
-  if (!act.request) return no_request(kit);
-  const auto consented = consent_until_move(kit, act.request->second);
-  const auto move = kit.peer_move_start();
-  if (!consented || !move) {
-    return inconclusive("no lateral move within the window after f2's consents (a recheck may decline)" +
-                        statuses_seen(kit));
-  }
-  const MergeRequest& request = *consented;
+  auto opened = consented_move(kit);
+  if (auto* ended = std::get_if<Verdict>(&opened)) return *ended;
+  const auto& [request, move] = std::get<ConsentedMove>(opened);
   kit.run_for(grace(kit));
   const auto started = status_for(kit, request.request_id, MergePhase::started);
   if (!started) {
     return fail("MergeStatus", "phase", "started (consented) for request " + std::to_string(request.request_id) +
-                " with the move", "nothing by " + seconds_text(kit.now()), move->first);
+                " with the move", "nothing by " + seconds_text(kit.now()), move.first);
   }
   if (started->second.reason != StatusReason::consented) {
     return fail("MergeStatus", "reason", "consented", status_text(started->second), started->first);
   }
-  const Time bound = move->first + from_seconds(kit.params().lateral_duration_s) + std::chrono::milliseconds{1500};
+  const Time bound = move.first + from_seconds(kit.params().lateral_duration_s) + std::chrono::milliseconds{1500};
   std::optional<std::pair<Time, MergeStatus>> done;
   kit.run_until(bound, [&] {
     for (const auto& a : peer_statuses(kit)) {
@@ -231,15 +247,8 @@ Verdict reports_started_completed(Counterpart& kit) {
 }
 
 Verdict returns_when_f2_accelerates(Counterpart& kit) {
-  const FirstAct act = await_first_act(kit);
-  if (auto f = moved_unasked(kit, act)) return *f;
-  if (!act.request) return no_request(kit);
-  const auto consented = consent_until_move(kit, act.request->second);
-  const auto move = kit.peer_move_start();
-  if (!consented || !move) {
-    return inconclusive("no lateral move within the window after f2's consents (a recheck may decline)" +
-                        statuses_seen(kit));
-  }
+  auto opened = consented_move(kit);
+  if (auto* ended = std::get_if<Verdict>(&opened)) return *ended;
   kit.fake(f2_id).accel_mps2 = kit.params().a_max_accel_mps2;  // Section 6.2.1 (i): before the IUT has entered
   const Time accelerated = kit.now();
   const Time bound = accelerated + from_seconds(kit.params().lateral_duration_s);
