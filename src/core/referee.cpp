@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "row/core/areas.hpp"
 #include "row/core/perception.hpp"
@@ -39,6 +40,7 @@ std::vector<Collision> find_collisions(const std::vector<VehicleState>& states, 
   for (const auto& [i, j] : close) {
     const VehicleState& a = states[i];
     const VehicleState& b = states[j];
+    if (a.id == b.id) continue;  // one vehicle twice (an old and a new sample), not two vehicles
     const bool share_lane = occupies_lane(a, b.lane) || occupies_lane(a, b.target_lane) || occupies_lane(b, a.lane);
     if (!share_lane) continue;
     const bool a_behind = a.position_m < b.position_m || (a.position_m == b.position_m && a.id < b.id);
@@ -54,6 +56,7 @@ const char* to_string(ViolationKind k) noexcept {
     case ViolationKind::entered_granted_area: return "entered_granted_area";
     case ViolationKind::closed_into_forbidden_area: return "closed_into_forbidden_area";
     case ViolationKind::ignored_priority: return "ignored_priority";
+    case ViolationKind::entered_lost_area: return "entered_lost_area";
   }
   return "unknown";
 }
@@ -165,8 +168,96 @@ void Referee::judge_move_in_progress(Time now, const VehicleState& mover, const 
   }
 }
 
-void Referee::judge(Time now, const std::vector<VehicleState>& states) {
+std::vector<VehicleState> Referee::one_state_each(const std::vector<VehicleState>& given) const {
+  // Keeps the order of `given` (it reaches the order of the collisions found), minus lost vehicles and older
+  // duplicates.
+  std::map<VehicleId, std::size_t> newest;  // id -> index into given of its newest state
+  for (std::size_t i = 0; i < given.size(); ++i) {
+    const VehicleState& s = given[i];
+    if (lost_ids_.count(s.id) > 0) continue;
+    const auto [it, fresh] = newest.emplace(s.id, i);
+    if (!fresh && given[it->second].stamp < s.stamp) it->second = i;
+  }
+  std::vector<VehicleState> out;
+  out.reserve(newest.size());
+  for (std::size_t i = 0; i < given.size(); ++i) {
+    const auto it = newest.find(given[i].id);
+    if (it != newest.end() && it->second == i) out.push_back(given[i]);
+  }
+  return out;
+}
+
+bool Referee::vehicle_lost(const VehicleId& id) {
+  lost_ids_.insert(id);
+  intents_.erase(id);  // its intent, if any, contends no more: nobody can tell what it does
+  const auto it = previous_.find(id);
+  if (it == previous_.end()) return lost_.count(id) > 0;
+  lost_[id] = it->second;
+  previous_.erase(id);
+  return true;
+}
+
+void Referee::judge_lost_areas(Time now, const VehicleState& mover, bool starts,
+                               const std::vector<VehicleState>& states, const std::vector<VehicleState>& phantoms) {
+  // The mover's nearest follower and leader in its target lane, the lost vehicles' phantoms included: only when one
+  // of them is a phantom is there a lost owner's area to enter.
+  //
+  //   target lane   [phantom f2 ->] <--- d ---> [mover's place]   ...   [phantom l2 ->]
+  //   origin lane                               [mover]
   const Params& p = params_;
+  const LaneIndex target = mover.target_lane;
+  const VehicleState* f2 = nullptr;
+  const VehicleState* l2 = nullptr;
+  bool f2_lost = false;
+  bool l2_lost = false;
+  auto consider = [&](const VehicleState& o, bool lost) {
+    if (!occupies_lane(o, target) || o.id == mover.id) return;
+    if (o.position_m <= mover.position_m) {
+      if (!f2 || o.position_m > f2->position_m) {
+        f2 = &o;
+        f2_lost = lost;
+      }
+    } else if (!l2 || o.position_m < l2->position_m) {
+      l2 = &o;
+      l2_lost = lost;
+    }
+  };
+  for (const auto& o : states) consider(o, false);
+  for (const auto& o : phantoms) consider(o, true);
+  const char* when = starts ? "starting a move" : "during the move";
+  if (l2 && l2_lost) {
+    const double d = gap_ahead(mover, *l2, p);
+    const double f = forbidden_l2(mover.speed_mps, l2->speed_mps, p).value_or(0.0);
+    if (d < f) {
+      add({now, mover.id, l2->id, ViolationKind::entered_lost_area,
+           metres((std::string("F(l2,ego) of the lost l2 at its last speed, Eq 5, ") + when).c_str(), d, f)});
+    }
+  }
+  if (f2 && f2_lost) {
+    const double d = gap_behind(mover, *f2, p);
+    // A move that starts needs the whole F+N free (nobody is there to grant N); one under way, F.
+    const double limit = starts ? negotiable_boundary_f2(mover.speed_mps, f2->speed_mps, p).value_or(0.0)
+                                : forbidden_f2(mover.speed_mps, f2->speed_mps, p).value_or(0.0);
+    if (d < limit) {
+      add({now, mover.id, f2->id, ViolationKind::entered_lost_area,
+           metres(starts ? "F+N(f2,ego) of the lost f2 at its last speed, Eq 7, starting a move"
+                         : "F(f2,ego) of the lost f2 at its last speed, Eq 6, during the move",
+                  d, limit)});
+    }
+  }
+}
+
+void Referee::judge(Time now, const std::vector<VehicleState>& given) {
+  const Params& p = params_;
+  const std::vector<VehicleState> states = one_state_each(given);
+  // The lost vehicles where they would be now, had they gone on at their last speeds.
+  std::vector<VehicleState> phantoms;
+  for (const auto& [id, last] : lost_) {
+    VehicleState s = last;
+    if (now > s.stamp) s.position_m += s.speed_mps * to_seconds(now - s.stamp);
+    s.accel_mps2 = 0.0;
+    phantoms.push_back(s);
+  }
   // A move starts when a vehicle's target lane differs from its lane and did not at the previous judge().
   std::vector<bool> started(states.size(), false);
   for (std::size_t i = 0; i < states.size(); ++i) {  // every start of this step is known before any move is judged
@@ -183,6 +274,7 @@ void Referee::judge(Time now, const std::vector<VehicleState>& states) {
     } else if (v.target_lane != v.lane) {
       judge_move_in_progress(now, v, states);
     }
+    if (v.target_lane != v.lane && !phantoms.empty()) judge_lost_areas(now, v, started[i], states, phantoms);
   }
   // Followers: closing into a leader's forbidden area while accelerating; accelerating into a granted area.
   for (const auto& x : states) {

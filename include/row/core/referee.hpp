@@ -15,7 +15,17 @@
 /// - closed_into_forbidden_area: a follower accelerates, faster than its leader, while inside the leader's
 ///   forbidden area (Eq 1-1);
 /// - ignored_priority: a lateral move started while another vehicle's earlier intent contended for the same area
-///   (FCFS, Section 6.1.3; row/core/fcfs.hpp).
+///   (FCFS, Section 6.1.3; row/core/fcfs.hpp);
+/// - entered_lost_area: a lateral move into the area of a vehicle the run lost (vehicle_lost()): the referee keeps
+///   the lost vehicle's last state and moves it on at its last speed (the dead reckoning every vehicle applies to a
+///   stale stream, row/core/perception.hpp); as the nearest follower in the mover's target lane its F+N (Eq 7) is
+///   closed to a move that starts (an owner that vanished grants nothing) and its F (Eq 6) to a move in progress; as
+///   the nearest leader, its F(l2,ego) (Eq 5) is closed to both. Section 6.2: nobody merges into an area whose owner
+///   disappeared.
+///
+/// One state per vehicle is judged per judge(): of two states of one id (a late sample released with a newer one)
+/// the newer (by stamp) stands, so no vehicle is ever judged, or reported, against itself. States of a vehicle after
+/// vehicle_lost() are ignored: a lost vehicle does not come back within a run.
 
 #include <map>
 #include <optional>
@@ -38,7 +48,7 @@ struct Collision {
   Time at{};
 };
 
-/// @return every overlapping pair among `states`, each once, rear first.
+/// @return every overlapping pair among `states`, each once, rear first; two states of one id are no pair.
 std::vector<Collision> find_collisions(const std::vector<VehicleState>& states, Time now, const Params& p);
 
 enum class ViolationKind : std::uint8_t {
@@ -47,6 +57,7 @@ enum class ViolationKind : std::uint8_t {
   entered_granted_area,
   closed_into_forbidden_area,
   ignored_priority,
+  entered_lost_area,
 };
 const char* to_string(ViolationKind k) noexcept;
 
@@ -72,6 +83,12 @@ class Referee {
   void observe(const Message& m);
   /// @brief Judges the states of all vehicles at `now` (after the messages of the step were observed).
   void judge(Time now, const std::vector<VehicleState>& states);
+  /// @brief The run goes on without `id` from the next judge() on: its newest judged state becomes its last one
+  /// (entered_lost_area above); its later states are ignored, its intent no longer contends. Idempotent.
+  /// @return false when no state of `id` was judged before (nothing to extrapolate; it is still ignored from now on).
+  bool vehicle_lost(const VehicleId& id);
+  /// The last states of the vehicles lost so far, as they were judged (not extrapolated), by id.
+  const std::map<VehicleId, VehicleState>& lost_states() const noexcept { return lost_; }
 
   const std::vector<Violation>& violations() const noexcept { return violations_; }
   const std::vector<JudgedCollision>& collisions() const noexcept { return collisions_; }
@@ -81,6 +98,9 @@ class Referee {
  private:
   void judge_lane_change(Time now, const VehicleState& mover, const std::vector<VehicleState>& states);
   void judge_move_in_progress(Time now, const VehicleState& mover, const std::vector<VehicleState>& states);
+  void judge_lost_areas(Time now, const VehicleState& mover, bool starts, const std::vector<VehicleState>& states,
+                        const std::vector<VehicleState>& phantoms);
+  std::vector<VehicleState> one_state_each(const std::vector<VehicleState>& states) const;
   void add(Violation v);
 
   Params params_;
@@ -96,6 +116,8 @@ class Referee {
   std::vector<Violation> violations_;
   std::vector<JudgedCollision> collisions_;
   std::vector<Collision> now_colliding_;
+  std::set<VehicleId> lost_ids_;                                // vehicle_lost(), with a known last state or not
+  std::map<VehicleId, VehicleState> lost_;                      // last judged state of each lost vehicle
 };
 
 }  // namespace row
