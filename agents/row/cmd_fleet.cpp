@@ -30,8 +30,9 @@ const char* outcome_of(const fleet::MergeTally& t) {
   return to_string(t.last_status->phase);
 }
 
-void print_summary(const scenario::Plan& plan, const FleetResult& r, const fleet::RunTally& tally,
-                   const Referee& referee) {
+void print_summary(const scenario::Plan& plan, const FleetResult& r, const fleet::RunJudge& judge) {
+  const fleet::RunTally& tally = judge.tally();
+  const Referee& referee = judge.referee();
   const double simulated = to_seconds(plan.step * r.steps);
   std::printf("Run: %s after %lld steps (%.1f s simulated) in %.2f s wall", 
               r.end == FleetResult::End::completed ? "completed" : "ENDED EARLY", static_cast<long long>(r.steps),
@@ -73,6 +74,10 @@ void print_summary(const scenario::Plan& plan, const FleetResult& r, const fleet
   for (const auto& v : referee.violations()) {
     std::printf("  at %.1f s: %s %s of %s (%s)\n", to_seconds(v.at), v.vehicle.c_str(), to_string(v.kind),
                 v.against.c_str(), v.detail.c_str());
+  }
+  if (!r.lost.empty()) {  // of the violations above: moves into the area of a vehicle the run lost
+    std::printf("Moves into a lost vehicle's area: %zu (lost vehicles judged at their last speed: %zu)\n",
+                judge.lost_area_entries(), judge.referee().lost_states().size());
   }
 }
 
@@ -271,14 +276,17 @@ void add_fleet(CLI::App& app, Context& context) {
                                                            "-" + plan->vendor + ".trace";
     auto recorder = open_recorder(trace_path, *plan);
     if (!recorder) return;
-    const FleetResult r = run_fleet(*plan, settings, stop, [&](fleet::Step k, const std::vector<Message>& messages) {
-      for (const auto& m : messages) recorder->write(k, m);
-      judge.add_step(k, messages);
-    });
+    const FleetResult r = run_fleet(
+        *plan, settings, stop,
+        [&](fleet::Step k, const std::vector<Message>& messages) {
+          for (const auto& m : messages) recorder->write(k, m);
+          judge.add_step(k, messages);
+        },
+        [&](const fleet::LostVehicle& l) { judge.add_lost(l); });  // before the step it was lost in is judged
     for (const auto& l : r.lost) judge.add_lost(l);
     if (!scratch.empty()) std::filesystem::remove_all(scratch);
     const Referee& referee = judge.referee();
-    print_summary(*plan, r, judge.tally(), referee);
+    print_summary(*plan, r, judge);
     const auto unmet = judge.unmet();
     print_expectations(*plan, unmet);
     recorder->write_events(events_of(judge, r, unmet));

@@ -5,6 +5,7 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <set>
 #include <thread>
 
 #include "children.hpp"
@@ -34,7 +35,7 @@ void show_progress(fleet::Step done, fleet::Step last, const scenario::Plan& pla
 void run_realtime_observer(const scenario::Plan& plan, const FleetSettings& settings, const std::atomic<bool>& stop,
                            transport::Transport& t, Children& children,
                            std::chrono::system_clock::time_point epoch, const fleet::StepSink& on_step,
-                           FleetResult& result) {
+                           const LossSink& on_lost, FleetResult& result) {
   using std::chrono::system_clock;
   const fleet::Step last = plan.until / plan.step;
   const auto grace = std::chrono::milliseconds{200};
@@ -61,6 +62,7 @@ void run_realtime_observer(const scenario::Plan& plan, const FleetSettings& sett
     for (const auto& e : children.poll()) {
       if (e.code == 0 || e.code == 10 || e.code == 11) continue;
       if (e.signal != 0 && next >= 0) {  // killed mid-run: lost; in real time the others just stop hearing it
+        if (on_lost) on_lost({e.name, next, "exited: " + e.describe()});
         result.lost.push_back({e.name, next, "exited: " + e.describe()});
         result.vehicle_exits.push_back(e.describe());
         continue;
@@ -143,7 +145,7 @@ FleetResult run_part(const scenario::Plan& plan, const FleetSettings& settings, 
 }
 
 FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings, const std::atomic<bool>& stop,
-                      const fleet::StepSink& on_step, const std::function<const fleet::StepObserver*()>&) {
+                      const fleet::StepSink& on_step, const LossSink& on_lost) {
   FleetResult result;
   const auto started = Clock::now();
   const fleet::Step last = plan.until / plan.step;
@@ -154,10 +156,25 @@ FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings,
   };
 
   if (plan.vendor == "inproc") {
+    // In-process, every vehicle alive writes its state in every step: one that wrote none was crashed or frozen
+    // by its fault agent in that step (run_inproc says which at the end).
+    std::set<VehicleId> alive;
+    std::set<VehicleId> gone;
     result.lost = fleet::run_inproc(plan, [&](fleet::Step k, const std::vector<Message>& m) {
+      std::set<VehicleId> heard;
+      for (const auto& x : m) {
+        if (const auto* s = std::get_if<VehicleState>(&x)) heard.insert(s->id);
+      }
+      for (const auto& id : alive) {
+        if (heard.count(id) == 0 && gone.insert(id).second && on_lost) on_lost({id, k, "no state in step " + std::to_string(k)});
+      }
+      alive = std::move(heard);
       on_step(k, m);
       result.steps = k + 1;
     });
+    if (on_lost) {
+      for (const auto& l : result.lost) on_lost(l);  // the reasons
+    }
     return finish(result);
   }
 
@@ -184,6 +201,14 @@ FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings,
   for (const auto& v : plan.vehicles) ids.push_back(v.setup.id);
   fleet::ClockMaster master(ids, plan.step, last);
   fleet::StepObserver observer(plan.step);
+  // A vehicle the run goes on without, from step l.step on: the clock waits for it no more, and none of its samples
+  // from that step on is part of the run (they are counted in no step's total).
+  auto lose = [&](fleet::LostVehicle l) {
+    master.drop(l.id);
+    observer.drop(l.id, l.step);
+    if (on_lost) on_lost(l);
+    result.lost.push_back(std::move(l));
+  };
 
   Children children;
   // Real time: run time 0 is two seconds from now, on the wall clock every process reads.
@@ -202,7 +227,7 @@ FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings,
 
   std::vector<transport::Incoming> in;
   const bool lockstep = plan.clock == scenario::ClockMode::lockstep;
-  if (!lockstep) run_realtime_observer(plan, settings, stop, t, children, epoch, on_step, result);
+  if (!lockstep) run_realtime_observer(plan, settings, stop, t, children, epoch, on_step, on_lost, result);
   auto last_progress = Clock::now();
   auto awaited_since = Clock::now();
   fleet::Step awaited = master.awaited();
@@ -255,8 +280,8 @@ FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings,
     if (awaited >= 0 && !missing.empty() && missing.size() < master.vehicles().size() &&
         Clock::now() - awaited_since > settings.loss_bound) {
       for (const auto& id : missing) {
-        master.drop(id);
-        result.lost.push_back({id, awaited, "no report within " + std::to_string(settings.loss_bound.count()) + " ms"});
+        lose({id, awaited, "no report within " + std::to_string(settings.loss_bound.count()) + " ms"});
+        children.kill_one(id);  // ours and only slow: it must not go on writing into the run it left
       }
       awaited_since = Clock::now();
       continue;
@@ -271,8 +296,7 @@ FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings,
     }
     for (const auto& e : children.poll()) {  // a vehicle leaves only after the closing tick: any exit now is early
       if (awaited >= 0 && master.vehicles().count(e.name) > 0 && master.vehicles().size() > 1) {
-        master.drop(e.name);  // crashed or killed mid-run: lost, and the others go on
-        result.lost.push_back({e.name, awaited, "exited: " + e.describe()});
+        lose({e.name, awaited, "exited: " + e.describe()});  // crashed or killed mid-run: lost, the others go on
         result.vehicle_exits.push_back(e.describe());
         continue;
       }

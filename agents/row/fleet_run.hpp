@@ -50,9 +50,18 @@ struct FleetResult {
 /// returns. @return completed when every vehicle exited 0, 10 or 11; vehicle_failed (with their exits) otherwise.
 FleetResult run_part(const scenario::Plan& plan, const FleetSettings& settings, const std::atomic<bool>& stop);
 
+/// Told of each vehicle the run goes on without, the moment it is dropped.
+using LossSink = std::function<void(const fleet::LostVehicle&)>;
+
 /// @brief Runs `plan` as a fleet of processes (or in-process for vendor "inproc"), calling `on_step` for each
 /// completed step. Every child is ended and reaped before this returns, on every path.
+///
+/// A lost vehicle (lockstep: no report within the loss bound, or its process exited mid-run; in-process: no state
+/// in a step, its fault agent crashed or froze it) is told to `on_lost` before any step from its loss step on is
+/// given to `on_step`, and from that step on no sample of it reaches `on_step`: not a late one, nor one a dropped
+/// but still running vehicle writes (a vehicle of this host dropped for silence is killed at once). It does not
+/// come back (docs/deployment.md).
 FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings, const std::atomic<bool>& stop,
-                      const fleet::StepSink& on_step, const std::function<const fleet::StepObserver*()>& = {});
+                      const fleet::StepSink& on_step, const LossSink& on_lost = {});
 
 }  // namespace row::cli

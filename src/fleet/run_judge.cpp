@@ -10,8 +10,10 @@ void RunJudge::add_step(Step k, const std::vector<Message>& messages) {
   std::vector<VehicleState> states;
   for (const auto& m : messages) {
     if (const auto* s = std::get_if<VehicleState>(&m)) {
+      if (is_lost(s->id)) continue;  // a lost vehicle does not come back (docs/fleet.md)
       states.push_back(*s);
-      final_[s->id] = *s;
+      const auto it = final_.find(s->id);
+      if (it == final_.end() || !(s->stamp < it->second.stamp)) final_[s->id] = *s;
     } else {
       referee_.observe(m);
       if (const auto* st = std::get_if<MergeStatus>(&m)) statuses_.push_back(*st);
@@ -21,7 +23,25 @@ void RunJudge::add_step(Step k, const std::vector<Message>& messages) {
   tally_.add_step(messages);
 }
 
-void RunJudge::add_lost(LostVehicle lost) { lost_.push_back(std::move(lost)); }
+bool RunJudge::is_lost(const VehicleId& id) const {
+  return std::any_of(lost_.begin(), lost_.end(), [&](const LostVehicle& l) { return l.id == id; });
+}
+
+void RunJudge::add_lost(LostVehicle lost) {
+  for (auto& l : lost_) {
+    if (l.id != lost.id) continue;
+    l.why = std::move(lost.why);
+    return;
+  }
+  referee_.vehicle_lost(lost.id);
+  lost_.push_back(std::move(lost));
+}
+
+std::size_t RunJudge::lost_area_entries() const noexcept {
+  return static_cast<std::size_t>(
+      std::count_if(referee_.violations().begin(), referee_.violations().end(),
+                    [](const Violation& v) { return v.kind == ViolationKind::entered_lost_area; }));
+}
 
 std::vector<std::string> RunJudge::unmet() const {
   const scenario::Expectations& e = plan_.expect;

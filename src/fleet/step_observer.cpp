@@ -1,6 +1,29 @@
 #include "row/fleet/step_observer.hpp"
 
+#include <limits>
+
 namespace row::fleet {
+
+bool StepObserver::dropped(const Message& m) const {
+  const auto it = dropped_.find(sender_of(m));
+  if (it == dropped_.end()) return false;
+  const auto k = written_in_step(m, step_);
+  return k && *k >= it->second;
+}
+
+void StepObserver::add(const Message& m) {
+  if (!dropped(m)) inbox_.add(m);
+}
+
+void StepObserver::drop(const VehicleId& sender, Step from) {
+  const auto [it, fresh] = dropped_.emplace(sender, from);
+  if (!fresh && it->second <= from) return;
+  it->second = from;
+  // Refile what is held, without the dropped samples.
+  for (const auto& m : inbox_.take(std::numeric_limits<Step>::max())) {
+    if (!dropped(m)) inbox_.add(m);
+  }
+}
 
 std::size_t StepObserver::release(const ClockMaster& master,
                                   const std::function<void(Step, const std::vector<Message>&)>& on_step) {

@@ -1,6 +1,8 @@
 row_add_test(test_lockstep test_lockstep.cpp LIBS row::fleet)
 row_add_test(test_clock_master test_clock_master.cpp LIBS row::fleet)
 row_add_test(test_inproc_run test_inproc_run.cpp LIBS row::fleet)
+row_add_test(test_step_observer test_step_observer.cpp LIBS row::fleet)
+row_add_test(test_run_judge test_run_judge.cpp LIBS row::fleet)
 
 # Fleets of processes over DDS, once per vendor (and mixed), each in a network namespace and domain of its own.
 add_executable(test_fleet_processes test_fleet_processes.cpp)

@@ -27,9 +27,15 @@ class RunJudge {
  public:
   explicit RunJudge(const scenario::Plan& plan);
 
-  /// Feeds step k (-1: the initial states) with every sample written in it.
+  /// Feeds step k (-1: the initial states) with every sample written in it. States of a lost vehicle are ignored.
   void add_step(Step k, const std::vector<Message>& messages);
+  /// @brief The run went on without `lost.id`. Given before the step `lost.step` is added (as run_fleet does, the
+  /// moment it drops a vehicle), the referee judges from that step on every lateral move against the lost vehicle's
+  /// last state, moved on at its last speed (Referee::vehicle_lost, ViolationKind::entered_lost_area); given later,
+  /// only from the next step added. A second report of one id keeps the first step and takes the newer reason.
   void add_lost(LostVehicle lost);
+  /// @return how many violations entered a lost vehicle's area (ViolationKind::entered_lost_area).
+  std::size_t lost_area_entries() const noexcept;
 
   const Referee& referee() const noexcept { return referee_; }
   const RunTally& tally() const noexcept { return tally_; }
@@ -41,6 +47,8 @@ class RunJudge {
   std::vector<std::string> unmet() const;
 
  private:
+  bool is_lost(const VehicleId& id) const;
+
   const scenario::Plan& plan_;
   Referee referee_;
   RunTally tally_;

@@ -14,9 +14,15 @@ namespace row::fleet {
 
 class StepObserver {
  public:
-  explicit StepObserver(Duration step) : inbox_(step) {}
+  explicit StepObserver(Duration step) : step_(step), inbox_(step) {}
 
-  void add(const Message& m) { inbox_.add(m); }
+  /// Files `m` under the step it was written in; a sample of a dropped vehicle from its drop step on is ignored.
+  void add(const Message& m);
+  /// @brief The run goes on without `sender` from step `from` on (ClockMaster::drop): every sample it wrote in
+  /// step `from` or later, held now or arriving later, is no part of the run. Such samples are counted in no
+  /// step's total, so kept they would complete a step early, or come out with a later step beside the same vehicle's
+  /// newer samples (a lost vehicle that comes back). Idempotent; a second call keeps the earlier step.
+  void drop(const VehicleId& sender, Step from);
 
   /// @brief Releases, in order, every step whose samples have all arrived (the master knows how many were written),
   /// calling on_step(k, messages) for each. @return the number of steps released by this call.
@@ -26,8 +32,12 @@ class StepObserver {
   Step released_through() const noexcept { return next_ - 1; }
 
  private:
+  Duration step_;
   StepInbox inbox_;
   Step next_ = -1;
+  std::map<VehicleId, Step> dropped_;  // sender -> the first step none of its samples belongs to
+
+  bool dropped(const Message& m) const;
 };
 
 /// What one merging vehicle did, from the messages on the wire.
