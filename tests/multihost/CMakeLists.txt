@@ -7,10 +7,19 @@ row_set_warnings(test_hosts_file)
 gtest_discover_tests(test_hosts_file DISCOVERY_TIMEOUT 30 PROPERTIES LABELS fleet TIMEOUT 60)
 
 # Needs root and `ip` (skipped otherwise: exit 77); makes and removes its own namespaces, so no scripts/netns-run.
+# Host 2, the one cut off, runs t4 (the ego's f2 when it merges, at 26.4 s in the single-host run) and every vehicle
+# behind it in lane 2: the cut leaves lost vehicles right beside the merging one, and no live vehicle following a
+# lost one (a driving vehicle brakes for a lost leader where it was last heard; its followers' marginal Eq 1-1
+# violations would be no part of this test).
+set(_row_mh_host2 t4,t5,t6,t7,t8,t9,t10,t11,t12,t13,t14,t15,t16,t17,t18)
 if(ROW_WITH_CYCLONEDDS)
   add_test(NAME multihost_split_fleet.cyclonedds
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/split_fleet.sh $<TARGET_FILE:row>
-                   ${PROJECT_SOURCE_DIR}/scenarios/fig2-default.textproto 195)
+                   ${PROJECT_SOURCE_DIR}/scenarios/fig2-default.textproto 195 cyclonedds-multicast ${_row_mh_host2})
   set_tests_properties(multihost_split_fleet.cyclonedds PROPERTIES LABELS "fleet;multihost;cyclonedds" TIMEOUT 300
                        RESOURCE_LOCK dds SKIP_RETURN_CODE 77)
 endif()
+# Not in ctest: the same on Fast DDS with its discovery server (`split_fleet.sh ROW SCENARIO DOMAIN
+# fastdds-discovery-server HOST2`, with ROW_MH_UNTIL=10) passes its uncut run, but its cut run is not reliable: a
+# cut can fall between a host's step report reaching part 0 and its samples reaching every vehicle, and a vehicle
+# then waits for those samples until it is dropped as lost itself (docs/deployment.md, "The test").
