@@ -166,7 +166,8 @@ FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings,
         if (const auto* s = std::get_if<VehicleState>(&x)) heard.insert(s->id);
       }
       for (const auto& id : alive) {
-        if (heard.count(id) == 0 && gone.insert(id).second && on_lost) on_lost({id, k, "no state in step " + std::to_string(k)});
+        if (heard.count(id) > 0 || !gone.insert(id).second || !on_lost) continue;
+        on_lost({id, k, "no state in step " + std::to_string(k)});
       }
       alive = std::move(heard);
       on_step(k, m);
@@ -204,6 +205,10 @@ FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings,
   // A vehicle the run goes on without, from step l.step on: the clock waits for it no more, and none of its samples
   // from that step on is part of the run (they are counted in no step's total).
   auto lose = [&](fleet::LostVehicle l) {
+    // A vehicle that exited after reporting the awaited step had its samples of that step counted: it left the
+    // run from the next one.
+    const auto missing = master.missing();
+    if (std::find(missing.begin(), missing.end(), l.id) == missing.end()) ++l.step;
     master.drop(l.id);
     observer.drop(l.id, l.step);
     if (on_lost) on_lost(l);
