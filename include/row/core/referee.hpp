@@ -17,7 +17,7 @@
 /// - ignored_priority: a lateral move started while another vehicle's earlier intent contended for the same area
 ///   (FCFS, Section 6.1.3; row/core/fcfs.hpp);
 /// - entered_lost_area: a lateral move into the area of a vehicle the run lost (vehicle_lost()): the referee keeps
-///   the lost vehicle's last state and moves it on at its last speed (the dead reckoning every vehicle applies to a
+///   the lost vehicle's last state and moves it on at its last speed (the dead reckoning a merging vehicle applies to a
 ///   stale stream, row/core/perception.hpp); as the nearest follower in the mover's target lane its F+N (Eq 7) is
 ///   closed to a move that starts (an owner that vanished grants nothing) and its F (Eq 6) to a move in progress; as
 ///   the nearest leader, its F(l2,ego) (Eq 5) is closed to both. Section 6.2: nobody merges into an area whose owner
