@@ -7,10 +7,14 @@ namespace row::fleet {
 RunJudge::RunJudge(const scenario::Plan& plan) : plan_(plan), referee_(plan.params) {}
 
 void RunJudge::add_step(Step k, const std::vector<Message>& messages) {
+  // A vehicle lost in step k or before: its last state is the newest judged (step k-1 at the latest).
+  for (const auto& l : lost_) {
+    if (l.step <= k && told_.insert(l.id).second) referee_.vehicle_lost(l.id);
+  }
   std::vector<VehicleState> states;
   for (const auto& m : messages) {
     if (const auto* s = std::get_if<VehicleState>(&m)) {
-      if (is_lost(s->id)) continue;  // a lost vehicle does not come back (docs/fleet.md)
+      if (told_.count(s->id) > 0) continue;  // a lost vehicle does not come back (docs/deployment.md)
       states.push_back(*s);
       const auto it = final_.find(s->id);
       if (it == final_.end() || !(s->stamp < it->second.stamp)) final_[s->id] = *s;
@@ -23,17 +27,12 @@ void RunJudge::add_step(Step k, const std::vector<Message>& messages) {
   tally_.add_step(messages);
 }
 
-bool RunJudge::is_lost(const VehicleId& id) const {
-  return std::any_of(lost_.begin(), lost_.end(), [&](const LostVehicle& l) { return l.id == id; });
-}
-
 void RunJudge::add_lost(LostVehicle lost) {
   for (auto& l : lost_) {
     if (l.id != lost.id) continue;
     l.why = std::move(lost.why);
     return;
   }
-  referee_.vehicle_lost(lost.id);
   lost_.push_back(std::move(lost));
 }
 

@@ -89,6 +89,21 @@ TEST(RunJudge, ALateStateOfALostVehicleIsNoPartOfTheRun) {
   EXPECT_EQ(judge.lost().size(), 1U);
 }
 
+TEST(RunJudge, ALossToldStepsAheadKeepsTheStatesBeforeIt) {
+  // run_fleet tells of a loss at once, while the steps before it may still be on their way (the observer releases a
+  // step once all of it has come): those steps' states of the lost vehicle are the run's, and the last of them is
+  // the state its area is judged from.
+  const auto plan = plan_of();
+  RunJudge judge(plan);
+  judge.add_step(-1, {state("ego", 1, 0.0, -1), state("t4", 2, -60.0, -1)});
+  judge.add_lost({"t4", 3, "no report within 5000 ms"});
+  for (Step k = 0; k < 3; ++k) judge.add_step(k, {state("ego", 1, 0.0, k), state("t4", 2, -60.0, k)});
+  EXPECT_TRUE(judge.referee().lost_states().empty());  // not lost before step 3
+  judge.add_step(3, {state("ego", 1, 0.0, 3)});
+  ASSERT_EQ(judge.referee().lost_states().count("t4"), 1U);
+  EXPECT_EQ(judge.referee().lost_states().at("t4").stamp, step_time(3, plan.step));  // its state of step 2
+}
+
 TEST(RunJudge, TwoStatesOfOneLiveVehicleInAStepAreJudgedOnce) {
   const auto plan = plan_of();
   RunJudge judge(plan);

@@ -29,10 +29,12 @@ class RunJudge {
 
   /// Feeds step k (-1: the initial states) with every sample written in it. States of a lost vehicle are ignored.
   void add_step(Step k, const std::vector<Message>& messages);
-  /// @brief The run went on without `lost.id`. Given before the step `lost.step` is added (as run_fleet does, the
-  /// moment it drops a vehicle), the referee judges from that step on every lateral move against the lost vehicle's
-  /// last state, moved on at its last speed (Referee::vehicle_lost, ViolationKind::entered_lost_area); given later,
-  /// only from the next step added. A second report of one id keeps the first step and takes the newer reason.
+  /// @brief The run went on without `lost.id` from step `lost.step` on. Given before that step is added (as
+  /// run_fleet does, the moment it drops a vehicle, while up to a few earlier steps are still to come), the
+  /// vehicle's states of the steps before it are judged as usual, and from that step on the referee judges every
+  /// lateral move against its last state, moved on at its last speed (Referee::vehicle_lost,
+  /// ViolationKind::entered_lost_area); given later, only from the next step added. Its states from that step on
+  /// are ignored. A second report of one id keeps the first step and takes the newer reason.
   void add_lost(LostVehicle lost);
   /// @return how many violations entered a lost vehicle's area (ViolationKind::entered_lost_area).
   std::size_t lost_area_entries() const noexcept;
@@ -47,14 +49,13 @@ class RunJudge {
   std::vector<std::string> unmet() const;
 
  private:
-  bool is_lost(const VehicleId& id) const;
-
   const scenario::Plan& plan_;
   Referee referee_;
   RunTally tally_;
   std::vector<MergeStatus> statuses_;
   std::map<VehicleId, VehicleState> final_;
   std::vector<LostVehicle> lost_;
+  std::set<VehicleId> told_;  // lost vehicles the referee was told of (their loss step was reached)
 };
 
 }  // namespace row::fleet
