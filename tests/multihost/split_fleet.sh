@@ -65,7 +65,7 @@ case $setup in
     network() { echo "interface:$(host_if "$1")"; }
     ;;
   fastdds-discovery-server)
-    command -v fastdds >/dev/null || { echo "SKIP: no fastdds (fastdds-tools)"; exit 77; }
+    command -v fast-discovery-server >/dev/null || { echo "SKIP: no fast-discovery-server (fastdds-tools)"; exit 77; }
     vendor=fastdds
     network() { echo "discovery-server:$(host_addr 0):11811@$(host_if "$1")"; }
     timeout -k 5 $((2 * part_bound + 60)) ip netns exec "$(host_ns 0)" "$here/../../scripts/fastdds-discovery-server" "$(host_addr 0)" \
