@@ -1,4 +1,10 @@
 row_add_test(test_validation test_validation.cpp LIBS row::transport)
+if(ROW_WITH_FASTDDS)
+  # The adapter's thread id cache (participant_setup.cpp): a unit test, no participant is created.
+  row_add_test(test_fastdds_thread_id test_fastdds_thread_id.cpp LIBS row::transport_fastdds fastrtps
+               LABELS "transport;fastdds")
+  target_include_directories(test_fastdds_thread_id PRIVATE ${PROJECT_SOURCE_DIR}/src/transport/fastdds)
+endif()
 
 # The conformance suite: one executable, registered once per backend. DDS runs go through scripts/netns-run (a
 # network namespace of their own when root) and each gets a domain id of its own.
