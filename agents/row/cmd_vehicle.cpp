@@ -52,6 +52,7 @@ void add_vehicle(CLI::App& app, Context& context) {
     config.domain_id = plan->domain_id;
     config.participant_name = me.setup.id;
     config.vendor_config_file = o->vendor_config;
+    config.subscriptions = fleet::vehicle_subscriptions();  // all but the step reports, which only the master reads
     if (o->plan.secure) use_security(*o->plan.secure, me.setup.id, config);  // docs/security.md
     if (auto problem = apply_network(o->plan.network, me.vendor, config)) {  // docs/deployment.md
       std::cerr << "row vehicle " << me.setup.id << ": " << *problem << '\n';

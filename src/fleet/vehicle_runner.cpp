@@ -14,6 +14,11 @@ using Clock = std::chrono::steady_clock;
 
 }  // namespace
 
+std::vector<Topic> vehicle_subscriptions() {
+  return {Topic::vehicle_state, Topic::merge_intent, Topic::merge_request, Topic::merge_response, Topic::merge_status,
+          Topic::clock_tick};
+}
+
 const char* to_string(VehicleExit e) noexcept {
   switch (e) {
     case VehicleExit::ok: return "ok";

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "row/core/vehicle.hpp"
 #include "row/fleet/lockstep.hpp"
@@ -29,6 +30,11 @@ const char* to_string(VehicleExit e) noexcept;
 /// The report word of StepReport.step: 0 means "ready" (joined, heard every other vehicle's initial state); k+1
 /// means "finished step k".
 constexpr std::uint64_t ready_report = 0;
+
+/// @return the topics a vehicle process reads (BackendConfig::subscriptions): every topic but step_report. Only the
+/// clock master reads the reports; a vehicle that subscribed would receive, acknowledge and drop the N-1 others'
+/// reports of every step (docs/performance.md, "Lockstep speed"). Allocates.
+std::vector<Topic> vehicle_subscriptions();
 
 struct RunnerOptions {
   std::chrono::milliseconds wait_bound{10000};  ///< longest wait for a tick or for a step's samples (wall clock)
