@@ -126,7 +126,8 @@ cut_ids=$(sed -n 's/^row fleet: part 2 (c) of .*: [0-9]* vehicles (\(.*\)), netw
 split_run cut --loss-bound 5
 for _ in $(seq 1 600); do grep -q '^Join: ' "$dir/cut-0.log" && break; sleep 0.1; done  # at most 60 s
 grep -q '^Join: ' "$dir/cut-0.log" || { show_logs cut; fail "the fleet did not join within 60 s"; }
-sleep 1
+# Cut at once: the run is under way from its first tick, and a lockstep fleet can finish its 300 steps within a
+# second of the join (docs/performance.md, "Lockstep speed"), so a wait here could miss the run.
 hosts_cut 2
 echo "host 2 ($(host_ns 2)) cut off at the bridge, $(grep '^Join: ' "$dir/cut-0.log")"
 wait "$part0"; rc0=$?
