@@ -247,9 +247,22 @@ void Referee::judge_lost_areas(Time now, const VehicleState& mover, bool starts,
   }
 }
 
+bool Referee::all_distinct_and_present(const std::vector<VehicleState>& given) {
+  if (!lost_ids_.empty()) return false;
+  ids_scratch_.clear();
+  for (const auto& s : given) ids_scratch_.push_back(&s.id);
+  std::sort(ids_scratch_.begin(), ids_scratch_.end(), [](const VehicleId* a, const VehicleId* b) { return *a < *b; });
+  return std::adjacent_find(ids_scratch_.begin(), ids_scratch_.end(),
+                            [](const VehicleId* a, const VehicleId* b) { return *a == *b; }) == ids_scratch_.end();
+}
+
 void Referee::judge(Time now, const std::vector<VehicleState>& given) {
   const Params& p = params_;
-  const std::vector<VehicleState> states = one_state_each(given);
+  // The common case (every experiment step): nothing to drop, no copy made.
+  const bool as_given = all_distinct_and_present(given);
+  std::vector<VehicleState> filtered;
+  if (!as_given) filtered = one_state_each(given);
+  const std::vector<VehicleState>& states = as_given ? given : filtered;
   // The lost vehicles where they would be now, had they gone on at their last speeds.
   std::vector<VehicleState> phantoms;
   for (const auto& [id, last] : lost_) {

@@ -101,6 +101,8 @@ class Referee {
   void judge_lost_areas(Time now, const VehicleState& mover, bool starts, const std::vector<VehicleState>& states,
                         const std::vector<VehicleState>& phantoms);
   std::vector<VehicleState> one_state_each(const std::vector<VehicleState>& states) const;
+  /// @return true when `states` holds one state per id and no vehicle is lost: one_state_each() would copy them all.
+  bool all_distinct_and_present(const std::vector<VehicleState>& states);
   void add(Violation v);
 
   Params params_;
@@ -118,6 +120,7 @@ class Referee {
   std::vector<Collision> now_colliding_;
   std::set<VehicleId> lost_ids_;                                // vehicle_lost(), with a known last state or not
   std::map<VehicleId, VehicleState> lost_;                      // last judged state of each lost vehicle
+  std::vector<const VehicleId*> ids_scratch_;                   // all_distinct_and_present(), kept to reuse its memory
 };
 
 }  // namespace row
