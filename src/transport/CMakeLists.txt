@@ -4,7 +4,7 @@
 #   row_transport_<v>    one adapter per vendor, in its own folder, built when ROW_WITH_<V> is ON.
 #   row_transport        the factory, the in-process backend, validation and the Transport facade. Links the adapters.
 add_library(row_transport_base STATIC status.cpp incoming_queue.cpp qos.cpp validation.cpp channel_faults.cpp
-  network_config.cpp)
+  network_config.cpp segments.cpp)
 add_library(row::transport_base ALIAS row_transport_base)
 target_include_directories(row_transport_base PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)

@@ -9,6 +9,7 @@
 /// Threading: write() may be called from any thread; the vendor's listener threads push into the queue.
 
 #include <chrono>
+#include <cstdint>
 #include <condition_variable>
 #include <deque>
 #include <memory>
@@ -108,6 +109,12 @@ struct BackendConfig {
   /// writer's partition (Received::partition), so that Transport::drain refuses a sample whose sender is not that
   /// partition (Refusal::wrong_partition). With security on, the permissions let a vehicle publish only there.
   std::string partition;
+  /// Road-segment partitions of the vehicle_state topic (segments.hpp, docs/transport.md); 0: off (the default).
+  /// When positive, the vehicle_state topic only is published in the partition `s<k>.<partition>` (`s<k>` when
+  /// partition is empty) where k = floor(position_m / segment_length_m) of the vehicle's own last published state,
+  /// and read from segments k-1, k, k+1 only; the backend has no vehicle_state writer until the first
+  /// move_to_segment. A peer that leaves every segment read is reported lost (out of range).
+  double segment_length_m = 0.0;
   SecurityFiles security;  ///< DDS Security; all empty: off.
 };
 
@@ -123,6 +130,14 @@ class Backend {
   virtual Status write(const Message& message) = 0;
   /// @return "inproc", "cyclonedds" or "fastdds".
   virtual const char* vendor() const noexcept = 0;
+  /// @brief The vehicle is now in road segment `k` (BackendConfig::segment_length_m): publish its vehicle_state in
+  /// segment k from now on and read segments k-1..k+1. Transport::publish calls it when k changes. Thread-safe.
+  /// Default (inproc, or segments off): nothing to do.
+  /// @return ok, or the vendor's failure (the backend then stays where it was).
+  virtual Status move_to_segment(std::int32_t k) {
+    (void)k;
+    return Status::ok;
+  }
 };
 
 /// What a backend factory returns: the backend, or why it could not be made.

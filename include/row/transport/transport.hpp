@@ -13,6 +13,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <variant>
 #include <vector>
 
@@ -37,20 +38,25 @@ using TransportOrError = std::variant<std::unique_ptr<Transport>, Error>;
 /// Not thread-safe: one vehicle's step owns it. (The backend beneath is thread-safe.)
 class Transport {
  public:
-  Transport(std::unique_ptr<Backend> backend, std::shared_ptr<IncomingQueue> queue, ValidationLimits limits = {});
+  /// @param segment_length_m BackendConfig::segment_length_m of the backend (0: no road-segment partitions).
+  Transport(std::unique_ptr<Backend> backend, std::shared_ptr<IncomingQueue> queue, ValidationLimits limits = {},
+            double segment_length_m = 0.0);
 
   /// @brief Makes a backend by vendor name (see make_backend) and wraps it.
   /// @return the transport, or the factory's Error.
   static TransportOrError open(std::string_view vendor, const BackendConfig& config,
                                std::shared_ptr<InprocBus> bus = nullptr, ValidationLimits limits = {});
 
-  /// @brief Validates `message` as a receiver at `now` would, then writes it.
+  /// @brief Validates `message` as a receiver at `now` would, then writes it. With road-segment partitions, a
+  /// VehicleState (the vehicle's own: one vehicle per Transport) whose segment differs from the last one first moves
+  /// the backend there (Backend::move_to_segment).
   /// @return ok; invalid_argument when validation refuses it (counted in refused_outgoing); the backend's status.
   Status publish(const Message& message, Time now);
 
   /// @brief Appends to `out` every valid message and peer event received since the last call, in arrival order.
   /// Refused samples are counted by reason and dropped; so is a sample whose sender (sender_of) is not the DDS
-  /// partition it arrived in, when the backend uses partitions (Refusal::wrong_partition). Never blocks. Allocates.
+  /// partition it arrived in, when the backend uses partitions (Refusal::wrong_partition; a vehicle_state partition
+  /// `s<k>.<id>` names the sender after its first '.'). Never blocks. Allocates.
   void drain(Time now, std::vector<Incoming>& out);
 
   /// Blocks until something was received or `timeout` passed (wall clock; for process loops).
@@ -60,6 +66,8 @@ class Transport {
   /// The raw backend, for fault agents that must write what validation would refuse.
   Backend& backend() noexcept { return *backend_; }
   const char* vendor() const noexcept { return backend_->vendor(); }
+  /// The road segment the vehicle's last published state was in; std::nullopt before the first, or segments off.
+  std::optional<std::int32_t> segment() const noexcept { return segment_; }
 
  private:
   std::unique_ptr<Backend> backend_;
@@ -67,6 +75,8 @@ class Transport {
   ValidationLimits limits_;
   TransportStats stats_;
   std::vector<Received> scratch_;
+  double segment_length_m_ = 0.0;
+  std::optional<std::int32_t> segment_;
 };
 
 }  // namespace row::transport
