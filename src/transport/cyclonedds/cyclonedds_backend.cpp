@@ -3,6 +3,8 @@
 #include <dds/dds.h>
 
 #include <array>
+#include <map>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <utility>
@@ -13,12 +15,19 @@
 #include "cyclonedds/status_mapping.hpp"
 #include "cyclonedds/topic_qos.hpp"
 #include "cyclonedds/wire_conversion.hpp"
+#include "row/transport/segments.hpp"
 
 namespace row::transport::cyclonedds {
 namespace {
 
 /// Largest domain id whose default RTPS port mapping (7400 + 250 * id + ...) fits in a UDP port.
 constexpr int max_domain_id = 232;
+
+/// Road segments (BackendConfig::segment_length_m): how many more vehicle_state samples a vehicle writes (in its new
+/// segment) before it deletes the writer of the segment it left. Until then the old writer stays alive, so that a
+/// reader that hears both segments has matched the new writer before the old one is disposed (the handover is then
+/// silent, SegmentPeers); 40 samples are 2 s at the 20 Hz of the vehicles.
+constexpr int handover_writes = 40;
 
 /// @return the index of topic `t` in the per-topic arrays.
 constexpr std::size_t index_of(Topic t) noexcept { return static_cast<std::size_t>(t); }
@@ -60,8 +69,8 @@ bool subscribes(const BackendConfig& config, Topic t) {
 
 class CycloneBackend final : public Backend {
  public:
-  CycloneBackend(DomainLease domain, std::shared_ptr<IncomingQueue> queue) noexcept
-      : domain_{std::move(domain)}, queue_{std::move(queue)} {}
+  CycloneBackend(DomainLease domain, std::shared_ptr<IncomingQueue> queue)
+      : domain_{std::move(domain)}, queue_{std::move(queue)}, segment_peers_{queue_} {}
 
   /// Deletes the participant and with it every topic, writer and reader. dds_delete waits for listener callbacks
   /// in progress and blocks new ones, so the ReaderListeners are unused when the members are destroyed; the domain
@@ -78,6 +87,8 @@ class CycloneBackend final : public Backend {
   /// @brief Creates the participant, topics, writers and the subscribed readers.
   /// @return std::nullopt on success, otherwise the Error to return from make_backend.
   std::optional<Error> create_entities(const BackendConfig& config) {
+    config_ = config;
+    segmented_ = config.segment_length_m > 0.0;
     const QosPtr participant_qos = make_participant_qos(config);
     if (!participant_qos) {
       return allocation_error("participant QoS");
@@ -105,10 +116,62 @@ class CycloneBackend final : public Backend {
     if (!wire_can_carry(message)) {
       return Status::invalid_argument;
     }
+    if (segmented_ && topic_of(message) == Topic::vehicle_state) {
+      return write_in_segment(message);
+    }
     return to_status(write_message(writers_[index_of(topic_of(message))], message));
   }
 
   const char* vendor() const noexcept override { return "cyclonedds"; }
+
+  /// @brief Cyclone 0.10 cannot change the PARTITION of an existing writer or reader, so: a writer per segment
+  /// written (the new one is made, and written to, before the old one is deleted handover_writes samples later) and
+  /// a reader per segment read (the new neighbour's reader is made before the one out of range is deleted).
+  Status move_to_segment(std::int32_t k) override {
+    if (!segmented_) {
+      return Status::ok;
+    }
+    const std::lock_guard<std::mutex> lock{segment_mutex_};
+    if (segment_ == k) {
+      return Status::ok;
+    }
+    if (state_writers_.count(k) == 0) {
+      const QosPtr qos = make_segment_writer_qos(config_, k);
+      if (!qos) {
+        return Status::vendor_error;
+      }
+      const dds_entity_t writer =
+          dds_create_writer(participant_, topics_[index_of(Topic::vehicle_state)], qos.get(), nullptr);
+      if (writer < 0) {
+        return to_status(writer);
+      }
+      state_writers_.emplace(k, writer);
+    }
+    retiring_.erase(k);  // back into a segment it was leaving: its writer is current again
+    if (segment_) {
+      retiring_[*segment_] = handover_writes;
+    }
+    if (subscribes(config_, Topic::vehicle_state)) {
+      for (const std::int32_t j : segments_read(k)) {
+        if (state_readers_.count(j) == 0) {
+          if (const Status s = create_segment_reader(j); s != Status::ok) {
+            return s;  // the writer moved already; the next call retries the missing readers
+          }
+        }
+      }
+      for (auto it = state_readers_.begin(); it != state_readers_.end();) {
+        if (reads_segment(k, it->first)) {
+          ++it;
+          continue;
+        }
+        dds_delete(it->second.reader);  // waits for its listener's callbacks; none runs after this
+        segment_peers_.drop_segment(it->first);
+        it = state_readers_.erase(it);
+      }
+    }
+    segment_ = k;
+    return Status::ok;
+  }
 
  private:
   /// @brief Creates topic `t`, its writer and, when subscribed, its reader with a listener.
@@ -124,6 +187,9 @@ class CycloneBackend final : public Backend {
     topics_[i] = dds_create_topic(participant_, descriptor_of(t), name.c_str(), topic_qos.get(), nullptr);
     if (topics_[i] < 0) {
       return to_error(topics_[i], "cyclonedds: dds_create_topic(" + name + ")");
+    }
+    if (segmented_ && t == Topic::vehicle_state) {
+      return std::nullopt;  // the segment writers and readers come with move_to_segment
     }
     writers_[i] = dds_create_writer(participant_, topics_[i], writer_qos.get(), nullptr);
     if (writers_[i] < 0) {
@@ -156,8 +222,65 @@ class CycloneBackend final : public Backend {
     return std::nullopt;
   }
 
+  /// @brief Writes a VehicleState with the writer of the current segment, then retires the writers of segments left
+  /// handover_writes samples ago. @return unavailable before the first move_to_segment.
+  Status write_in_segment(const Message& message) {
+    const std::lock_guard<std::mutex> lock{segment_mutex_};
+    if (!segment_) {
+      return Status::unavailable;
+    }
+    const Status s = to_status(write_message(state_writers_.at(*segment_), message));
+    for (auto it = retiring_.begin(); it != retiring_.end();) {
+      if (--it->second > 0) {
+        ++it;
+        continue;
+      }
+      auto w = state_writers_.find(it->first);
+      if (w != state_writers_.end()) {
+        dds_delete(w->second);  // disposes its instance in that segment's readers (autodispose)
+        state_writers_.erase(w);
+      }
+      it = retiring_.erase(it);
+    }
+    return s;
+  }
+
+  /// @brief Creates the vehicle_state reader of segment `j` (called with segment_mutex_ held).
+  Status create_segment_reader(std::int32_t j) {
+    const QosPtr qos = make_segment_reader_qos(config_, j);
+    if (!qos) {
+      return Status::vendor_error;
+    }
+    SegmentReader r;
+    r.listener = std::make_unique<ReaderListener>(queue_, !config_.partition.empty(), &segment_peers_, j);
+    dds_listener_t* listener = r.listener->make_dds_listener();
+    if (listener == nullptr) {
+      return Status::vendor_error;
+    }
+    r.reader = dds_create_reader(participant_, topics_[index_of(Topic::vehicle_state)], qos.get(), listener);
+    dds_delete_listener(listener);
+    if (r.reader < 0) {
+      return to_status(r.reader);
+    }
+    state_readers_.emplace(j, std::move(r));
+    return Status::ok;
+  }
+
+  struct SegmentReader {
+    dds_entity_t reader = 0;
+    std::unique_ptr<ReaderListener> listener;  // outlives the reader (deleted after it, or with the participant)
+  };
+
   DomainLease domain_;  // released last, after the participant is gone
   std::shared_ptr<IncomingQueue> queue_;
+  SegmentPeers segment_peers_;  // outlives every segment reader's listener
+  BackendConfig config_;
+  bool segmented_ = false;
+  std::mutex segment_mutex_;  // guards the members below
+  std::optional<std::int32_t> segment_;
+  std::map<std::int32_t, dds_entity_t> state_writers_;  // segment -> its vehicle_state writer
+  std::map<std::int32_t, int> retiring_;                // segment left -> samples before its writer is deleted
+  std::map<std::int32_t, SegmentReader> state_readers_;
   std::array<std::unique_ptr<ReaderListener>, topic_count> listeners_{};
   dds_entity_t participant_ = 0;
   std::array<dds_entity_t, topic_count> topics_{};

@@ -49,6 +49,14 @@ std::string only_partition(dds_entity_t reader, dds_instance_handle_t writer) {
 ReaderListener::ReaderListener(Topic topic, std::shared_ptr<IncomingQueue> queue, bool partitioned) noexcept
     : topic_{topic}, queue_{std::move(queue)}, partitioned_{partitioned} {}
 
+ReaderListener::ReaderListener(std::shared_ptr<IncomingQueue> queue, bool partitioned, SegmentPeers* peers,
+                               std::int32_t segment) noexcept
+    : topic_{Topic::vehicle_state},
+      queue_{std::move(queue)},
+      partitioned_{partitioned},
+      peers_{peers},
+      segment_{segment} {}
+
 std::optional<std::string> ReaderListener::partition_of(dds_entity_t reader, const dds_sample_info_t& info) {
   if (!partitioned_) {
     return std::nullopt;
@@ -110,12 +118,20 @@ void ReaderListener::handle_vehicle_state(dds_entity_t reader, const void* sampl
   const std::lock_guard<std::mutex> lock{mutex_};
   if (info.valid_data) {
     if (alive_peers_.insert(id).second) {
-      queue_->push(PeerEvent{id, true});
+      if (peers_ != nullptr) {
+        peers_->report(segment_, id, true);
+      } else {
+        queue_->push(PeerEvent{id, true});
+      }
     }
     queue_->push(message_from_sample(topic_, sample), partition_of(reader, info));
   }
   if (instance_gone(info) && alive_peers_.erase(id) > 0) {
-    queue_->push(PeerEvent{std::move(id), false});
+    if (peers_ != nullptr) {
+      peers_->report(segment_, id, false);
+    } else {
+      queue_->push(PeerEvent{std::move(id), false});
+    }
   }
 }
 

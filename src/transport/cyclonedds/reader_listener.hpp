@@ -10,11 +10,15 @@
 ///   killed or frozen process) and DISPOSED when it deletes its writer (a clean exit).
 /// So alive/lost events of one id alternate, starting with alive, as those of the inproc backend do.
 ///
+/// A road segment's reader (BackendConfig::segment_length_m) reports these per-segment events to SegmentPeers, which
+/// pushes one event per peer across the segments read.
+///
 /// With partitions in use (BackendConfig::partition), each message is pushed with the partition of its writer,
 /// looked up once per writer (dds_get_matched_publication_data) and cached by publication handle.
 
 #include <dds/dds.h>
 
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -23,6 +27,7 @@
 #include <string>
 
 #include "row/transport/backend.hpp"
+#include "row/transport/segments.hpp"
 
 namespace row::transport::cyclonedds {
 
@@ -32,6 +37,11 @@ class ReaderListener {
  public:
   /// @param partitioned whether to push each message with its writer's partition (Received::partition).
   ReaderListener(Topic topic, std::shared_ptr<IncomingQueue> queue, bool partitioned = false) noexcept;
+  /// @brief The listener of the vehicle_state reader of road segment `segment`: its peer events go through `peers`
+  /// (which pushes one event per peer whatever the number of segments that hear it), not straight to the queue.
+  /// `peers` must outlive the reader.
+  ReaderListener(std::shared_ptr<IncomingQueue> queue, bool partitioned, SegmentPeers* peers,
+                 std::int32_t segment) noexcept;
 
   /// @brief Takes every available sample of `reader` (loaned, no copies but the conversion) and pushes the messages
   /// and peer events. Called on Cyclone's delivery threads; never throws (an allocation failure drops the sample).
@@ -55,6 +65,8 @@ class ReaderListener {
   std::mutex mutex_;                // guards alive_peers_ (callbacks may run on more than one Cyclone thread)
   std::set<VehicleId> alive_peers_;  // vehicle ids announced alive and not lost since
   bool partitioned_ = false;
+  SegmentPeers* peers_ = nullptr;  // not null: a segment's reader; its peer events are aggregated there
+  std::int32_t segment_ = 0;
   std::mutex partition_mutex_;                                       // guards writer_partitions_
   std::map<dds_instance_handle_t, std::string> writer_partitions_;  // publication handle -> its partition
 };

@@ -1,7 +1,10 @@
 #include "cyclonedds/topic_qos.hpp"
 
+#include <array>
 #include <chrono>
 #include <string>
+
+#include "row/transport/segments.hpp"
 
 namespace row::transport::cyclonedds {
 namespace {
@@ -83,6 +86,25 @@ QosPtr make_reader_qos(Topic t, const BackendConfig& config) {
     if (!config.partition.empty()) {
       dds_qset_partition1(qos.get(), "*");  // every vehicle's partition; docs/security.md says why not a list
     }
+  }
+  return qos;
+}
+
+QosPtr make_segment_writer_qos(const BackendConfig& config, std::int32_t k) {
+  QosPtr qos = make_writer_qos(Topic::vehicle_state, config);
+  if (qos) {
+    const std::string name = segment_writer_partition(k, config.partition);
+    dds_qset_partition1(qos.get(), name.c_str());
+  }
+  return qos;
+}
+
+QosPtr make_segment_reader_qos(const BackendConfig& config, std::int32_t j) {
+  QosPtr qos = make_reader_qos(Topic::vehicle_state, config);
+  if (qos) {
+    const std::array<std::string, 2> names = segment_reader_partitions(j);
+    std::array<const char*, 2> ps{names[0].c_str(), names[1].c_str()};
+    dds_qset_partition(qos.get(), static_cast<uint32_t>(ps.size()), ps.data());
   }
   return qos;
 }

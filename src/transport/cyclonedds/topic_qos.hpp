@@ -11,6 +11,8 @@
 /// | liveliness_lease             | vehicle_state writers: LIVELINESS AUTOMATIC, lease                    |
 /// | (the inproc semantics)       | IGNORELOCAL PARTICIPANT: a backend does not hear its own samples      |
 /// | BackendConfig::partition     | writers: PARTITION {partition}; readers: PARTITION {"*"}              |
+/// | segment_length_m > 0        | vehicle_state: one writer per segment written, PARTITION {s<k>.<id>}; |
+/// |                              | one reader per segment read, PARTITION {s<j>, s<j>.*} (segments.hpp)  |
 /// | BackendConfig::security      | participant: the dds.sec.* properties, builtin plugins, file: URIs    |
 ///
 /// Readers request the default LIVELINESS (automatic, infinite lease), which every writer's offer satisfies: peers
@@ -19,6 +21,7 @@
 
 #include <dds/dds.h>
 
+#include <cstdint>
 #include <memory>
 
 #include "row/transport/backend.hpp"
@@ -43,6 +46,14 @@ QosPtr make_writer_qos(Topic t, const BackendConfig& config);
 /// @return the QoS of topic `t`'s reader: the topic QoS plus ignore-local; null only when Cyclone cannot allocate.
 ///         Allocates; thread-safe.
 QosPtr make_reader_qos(Topic t, const BackendConfig& config);
+
+/// @return the QoS of the vehicle_state writer of road segment `k` (BackendConfig::segment_length_m): the writer QoS
+///         with PARTITION {segment_writer_partition(k, config.partition)}; null only when Cyclone cannot allocate.
+QosPtr make_segment_writer_qos(const BackendConfig& config, std::int32_t k);
+
+/// @return the QoS of the vehicle_state reader of road segment `j`: the reader QoS with PARTITION
+///         {"s<j>", "s<j>.*"} (segment_reader_partitions); null only when Cyclone cannot allocate.
+QosPtr make_segment_reader_qos(const BackendConfig& config, std::int32_t j);
 
 /// @return the participant QoS: USER_DATA carries config.participant_name (shown by Cyclone's tools); with
 ///         config.security, the DDS Security properties (authentication, access control, cryptography). Null only when
