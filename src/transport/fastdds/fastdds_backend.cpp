@@ -9,6 +9,7 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <utility>
@@ -17,6 +18,7 @@
 #include "guarded_type.hpp"
 #include "participant_setup.hpp"
 #include "reader_listener.hpp"
+#include "row/transport/segments.hpp"
 #include "row_fastdds_wire/messagesPubSubTypes.h"
 #include "status_mapping.hpp"
 #include "topic_qos.hpp"
@@ -114,6 +116,13 @@ class FastddsBackend final : public Backend {
   ///         to_status() of DataWriter::write (for example unavailable when the instance limit is reached).
   Status write(const Message& message) override {
     if (message.valueless_by_exception()) return Status::invalid_argument;
+    if (segmented_ && topic_of(message) == Topic::vehicle_state) {
+      if (!key_fits(message)) return Status::invalid_argument;
+      const std::lock_guard<std::mutex> lock(segment_mutex_);
+      if (state_writer_ == nullptr) return Status::unavailable;  // before the first move_to_segment
+      auto sample = to_wire(std::get<VehicleState>(message));
+      return to_status(state_writer_->write(&sample, dds::HANDLE_NIL));
+    }
     dds::DataWriter* writer = writers_[message.index()];
     if (writer == nullptr) return Status::not_supported;
     if (!key_fits(message)) return Status::invalid_argument;
@@ -127,7 +136,19 @@ class FastddsBackend final : public Backend {
 
   const char* vendor() const noexcept override { return "fastdds"; }
 
+  /// @brief Road segments: the vehicle_state writer has a publisher of its own, whose PARTITION is s<k>.<id>, and
+  /// the vehicle_state readers a subscriber of their own, whose PARTITION is s<j>, s<j>.* for j = k-1..k+1. Fast DDS
+  /// 2.9 changes both in place (set_qos): a peer's writer that moves within the segments read stays matched (one
+  /// writer, one instance: the handover is silent), and one that leaves them is unmatched, so its vehicle is
+  /// reported lost (out of range) by the reader listener as any writer that left.
+  Status move_to_segment(std::int32_t k) override;
+
  private:
+  /// @return the PARTITION of the segment publisher for segment `k`.
+  dds::PublisherQos segment_publisher_qos(std::int32_t k) const;
+  /// @return the PARTITION of the segment subscriber for segment `k`.
+  static dds::SubscriberQos segment_subscriber_qos(std::int32_t k);
+
   /// @return nothing, or why the type, topic and writer of `topic` (and its reader if `with_reader`) failed.
   std::optional<Error> open_topic(Topic topic, const BackendConfig& config, bool with_reader);
 
@@ -138,10 +159,72 @@ class FastddsBackend final : public Backend {
   dds::Publisher* publisher_ = nullptr;
   dds::Subscriber* subscriber_ = nullptr;
   std::array<dds::DataWriter*, topic_count> writers_{};
+  BackendConfig config_;
+  bool segmented_ = false;
+  dds::Topic* state_topic_ = nullptr;  // the vehicle_state topic, when segmented
+  std::mutex segment_mutex_;           // guards the members below
+  std::optional<std::int32_t> segment_;
+  dds::Publisher* state_publisher_ = nullptr;
+  dds::Subscriber* state_subscriber_ = nullptr;
+  dds::DataWriter* state_writer_ = nullptr;
 };
+
+dds::PublisherQos FastddsBackend::segment_publisher_qos(std::int32_t k) const {
+  dds::PublisherQos qos = dds::PUBLISHER_QOS_DEFAULT;
+  const std::string name = segment_writer_partition(k, config_.partition);
+  qos.partition().push_back(name.c_str());
+  return qos;
+}
+
+dds::SubscriberQos FastddsBackend::segment_subscriber_qos(std::int32_t k) {
+  dds::SubscriberQos qos = dds::SUBSCRIBER_QOS_DEFAULT;
+  for (const std::int32_t j : segments_read(k)) {
+    for (const std::string& name : segment_reader_partitions(j)) qos.partition().push_back(name.c_str());
+  }
+  return qos;
+}
+
+Status FastddsBackend::move_to_segment(std::int32_t k) {
+  if (!segmented_) return Status::ok;
+  const std::lock_guard<std::mutex> lock(segment_mutex_);
+  if (segment_ == k) return Status::ok;
+  const std::size_t index = static_cast<std::size_t>(Topic::vehicle_state);
+  if (state_publisher_ == nullptr) {
+    state_publisher_ = participant_->create_publisher(segment_publisher_qos(k), nullptr, dds::StatusMask::none());
+    if (state_publisher_ == nullptr) return Status::vendor_error;
+  } else if (const ReturnCode rc = state_publisher_->set_qos(segment_publisher_qos(k)); rc != ReturnCode::RETCODE_OK) {
+    return to_status(rc);
+  }
+  if (state_writer_ == nullptr) {
+    state_writer_ = state_publisher_->create_datawriter(state_topic_, writer_qos(Topic::vehicle_state, config_),
+                                                        nullptr, dds::StatusMask::none());
+    if (state_writer_ == nullptr) return Status::vendor_error;
+  }
+  if (listeners_[index] != nullptr) {
+    if (state_subscriber_ == nullptr) {
+      state_subscriber_ = participant_->create_subscriber(segment_subscriber_qos(k), nullptr, dds::StatusMask::none());
+      if (state_subscriber_ == nullptr) return Status::vendor_error;
+      dds::DataReader* reader =
+          state_subscriber_->create_datareader(state_topic_, reader_qos(Topic::vehicle_state, config_),
+                                               listeners_[index].get(), listeners_[index]->status_mask());
+      dds::DataReader* watch = reader == nullptr ? nullptr
+                                                 : state_subscriber_->create_datareader(
+                                                       state_topic_, watch_reader_qos(config_), listeners_[index].get(),
+                                                       ReaderListener::watch_status_mask());
+      if (watch == nullptr) return Status::vendor_error;
+    } else if (const ReturnCode rc = state_subscriber_->set_qos(segment_subscriber_qos(k));
+               rc != ReturnCode::RETCODE_OK) {
+      return to_status(rc);
+    }
+  }
+  segment_ = k;
+  return Status::ok;
+}
 
 std::optional<Error> FastddsBackend::open(const BackendConfig& config,
                                           const dds::DomainParticipantQos& participant_qos) {
+  config_ = config;
+  segmented_ = config.segment_length_m > 0.0;
   // A partitioned backend learns the partition of each remote writer from the participant's discovery callback.
   participant_ = dds::DomainParticipantFactory::get_instance()->create_participant(
       static_cast<dds::DomainId_t>(config.domain_id), participant_qos,
@@ -183,6 +266,15 @@ std::optional<Error> FastddsBackend::open_topic(Topic topic, const BackendConfig
   if (dds_topic == nullptr) return Error{Status::vendor_error, "fastdds: could not create topic " + name};
 
   const std::size_t index = static_cast<std::size_t>(topic);
+  if (segmented_ && topic == Topic::vehicle_state) {
+    // Its publisher, writer, subscriber and readers come with the first move_to_segment.
+    state_topic_ = dds_topic;
+    if (with_reader) {
+      listeners_[index] = std::make_unique<ReaderListener>(topic, participant_->guid().guidPrefix, queue_,
+                                                           config.partition.empty() ? nullptr : &partitions_);
+    }
+    return std::nullopt;
+  }
   writers_[index] =
       publisher_->create_datawriter(dds_topic, writer_qos(topic, config), nullptr, dds::StatusMask::none());
   if (writers_[index] == nullptr) {
