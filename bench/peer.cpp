@@ -78,6 +78,7 @@ int run_vehicle(const PeerOptions& o, const std::atomic<bool>& stop) {
   transport::BackendConfig config;
   config.domain_id = o.domain;
   config.participant_name = o.id;
+  config.segment_length_m = o.segment_length_m;
   auto opened = transport::Transport::open(o.vendor, config);
   if (auto* e = std::get_if<transport::Error>(&opened)) {
     std::fprintf(stderr, "row bench peer %s: %s\n", o.id.c_str(), e->message.c_str());
@@ -93,8 +94,8 @@ int run_vehicle(const PeerOptions& o, const std::atomic<bool>& stop) {
 
   VehicleState self;
   self.id = o.id;
-  self.lane = 1;
-  self.target_lane = 1;
+  self.lane = o.lane;
+  self.target_lane = o.lane;
   self.position_m = o.position_m;
   self.speed_mps = 20.0;
   const auto period = duration_cast<Duration>(duration<double>(1.0 / std::max(0.1, o.rate_hz)));

@@ -14,6 +14,7 @@
 #include "bench/monotonic.hpp"
 #include "bench/peer_report.hpp"
 #include "bench/proc_stats.hpp"
+#include "row/transport/segments.hpp"
 
 namespace row::bench {
 namespace {
@@ -66,6 +67,28 @@ std::vector<double> cpu_of(const std::vector<pid_t>& pids) {
 
 }  // namespace
 
+RoadPlace road_place(int i) noexcept {
+  RoadPlace p;
+  p.lane = i % 3;
+  p.position_m = 30.0 * (i / 3) + 10.0 * p.lane;
+  return p;
+}
+
+std::vector<int> expected_neighbours(int vehicles, double segment_length_m) {
+  std::vector<int> out(static_cast<std::size_t>(std::max(vehicles, 0)), std::max(vehicles - 1, 0));
+  if (segment_length_m <= 0.0) return out;
+  std::vector<std::int32_t> k;
+  for (int i = 0; i < vehicles; ++i) k.push_back(transport::segment_of(road_place(i).position_m, segment_length_m));
+  for (int i = 0; i < vehicles; ++i) {
+    int n = 0;
+    for (int j = 0; j < vehicles; ++j) {
+      if (j != i && transport::reads_segment(k[static_cast<std::size_t>(i)], k[static_cast<std::size_t>(j)])) ++n;
+    }
+    out[static_cast<std::size_t>(i)] = n;
+  }
+  return out;
+}
+
 std::variant<ScaleResult, std::string> run_scale(const ScaleOptions& o, Launcher& launcher,
                                                  const std::atomic<bool>& stop) {
   if (o.vehicles < 2) return std::string{"--vehicles must be at least 2"};
@@ -76,13 +99,16 @@ std::variant<ScaleResult, std::string> run_scale(const ScaleOptions& o, Launcher
   std::vector<pid_t> pids;
   std::vector<fs::path> reports;
   std::string error;
+  const std::vector<int> expected = expected_neighbours(o.vehicles, o.segment_length_m);
   for (int i = 0; i < o.vehicles; ++i) {
     const std::string id = "car" + std::to_string(i);
     reports.push_back(dir.path() / (id + ".json"));
-    // Two lanes' worth of road, 25 m apart: positions matter only to the road-segment design (docs/performance.md).
+    const RoadPlace place = road_place(i);
     const auto pid = launcher.start_peer(
         id, {"--role=state", "--vendor=" + o.vendor, "--domain=" + std::to_string(o.domain), "--id=" + id,
-             "--position=" + std::to_string(25.0 * i), "--neighbours=" + std::to_string(o.vehicles - 1),
+             "--position=" + std::to_string(place.position_m), "--lane=" + std::to_string(place.lane),
+             "--segment-length=" + std::to_string(o.segment_length_m),
+             "--neighbours=" + std::to_string(expected[static_cast<std::size_t>(i)]),
              "--limit=" + std::to_string(limit), "--report=" + reports.back().string()},
         error);
     if (!pid) return error;
@@ -102,6 +128,17 @@ std::variant<ScaleResult, std::string> run_scale(const ScaleOptions& o, Launcher
   ScaleResult r;
   r.vehicles = o.vehicles;
   r.heard_all = heard;
+  r.segment_length_m = o.segment_length_m;
+  if (o.segment_length_m > 0.0) {
+    const std::int32_t first = transport::segment_of(road_place(0).position_m, o.segment_length_m);
+    const std::int32_t last = transport::segment_of(road_place(o.vehicles - 1).position_m, o.segment_length_m);
+    r.segments = last - first + 1;
+  }
+  r.neighbours_min = *std::min_element(expected.begin(), expected.end());
+  r.neighbours_max = *std::max_element(expected.begin(), expected.end());
+  double sum = 0.0;
+  for (int n : expected) sum += n;
+  r.neighbours_mean = sum / static_cast<double>(expected.size());
   if (heard == o.vehicles) {
     Time latest{};
     for (const auto& p : reports) {

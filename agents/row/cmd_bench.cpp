@@ -117,7 +117,13 @@ int scale(const bench::ScaleOptions& o, bool json, const std::atomic<bool>& stop
   const auto& r = std::get<bench::ScaleResult>(measured);
   const nlohmann::json discovery = r.discovery_s ? nlohmann::json(*r.discovery_s) : nlohmann::json(nullptr);
   if (json) {
-    print_json({{"vendor", o.vendor}, {"vehicles", r.vehicles}, {"heard_all", r.heard_all},
+    const char* criterion = r.segment_length_m > 0.0 ? "every vehicle holds a state of every vehicle within its own and "
+                                                       "adjacent segments"
+                                                     : "every vehicle holds a state of every other";
+    print_json({{"vendor", o.vendor}, {"vehicles", r.vehicles}, {"segment_length_m", r.segment_length_m},
+                {"segments", r.segments}, {"criterion", criterion}, {"neighbours_mean", r.neighbours_mean},
+                {"neighbours_min", r.neighbours_min}, {"neighbours_max", r.neighbours_max},
+                {"heard_all", r.heard_all},
                 {"discovery_s", discovery}, {"rss_mb_max", r.rss_mb_max}, {"rss_mb_median", r.rss_mb_median},
                 {"pss_mb_median", r.pss_mb_median},
                 {"cpu_percent_host", r.cpu_percent_host}, {"state_age_p99_ms", r.state_age_p99_ms},
@@ -126,13 +132,21 @@ int scale(const bench::ScaleOptions& o, bool json, const std::atomic<bool>& stop
                 {"cpus", bench::online_cpus()}});
     return r.discovery_s ? 0 : 4;
   }
-  std::printf("row bench scale: %s, %d vehicle processes at 20 Hz, every one reading every other\n", o.vendor.c_str(),
-              r.vehicles);
-  if (r.discovery_s) {
-    std::printf("  discovery: every vehicle heard all %d others after %.2f s (goal <= 5 s)\n", r.vehicles - 1,
-                *r.discovery_s);
+  if (r.segment_length_m > 0.0) {
+    std::printf("row bench scale: %s, %d vehicle processes at 20 Hz on 3 lanes, road segments of %.0f m (%d), each "
+                "reading its own and the adjacent segments\n",
+                o.vendor.c_str(), r.vehicles, r.segment_length_m, r.segments);
+    std::printf("  neighbours (vehicles within its own and adjacent segments): mean %.1f, min %d, max %d\n",
+                r.neighbours_mean, r.neighbours_min, r.neighbours_max);
   } else {
-    std::printf("  discovery: only %d of %d vehicles heard all others within %.0f s\n", r.heard_all, r.vehicles,
+    std::printf("row bench scale: %s, %d vehicle processes at 20 Hz, every one reading every other\n",
+                o.vendor.c_str(), r.vehicles);
+  }
+  const char* whom = r.segment_length_m > 0.0 ? "its neighbours" : "all others";
+  if (r.discovery_s) {
+    std::printf("  discovery: every vehicle heard %s after %.2f s (goal <= 5 s)\n", whom, *r.discovery_s);
+  } else {
+    std::printf("  discovery: only %d of %d vehicles heard %s within %.0f s\n", r.heard_all, r.vehicles, whom,
                 o.discovery_bound_s);
   }
   std::printf("  resident memory per process: max %.1f MB, median %.1f MB (goal <= 12 MB); proportional (Pss) "
@@ -247,6 +261,10 @@ void add_bench(CLI::App& app, Context& context) {
   s->add_option("--domain", sc->domain, "DDS domain id")->capture_default_str()->check(CLI::Range(0, 232));
   s->add_option("--window", sc->window_s, "measurement window after discovery, s")->capture_default_str();
   s->add_option("--discovery-bound", sc->discovery_bound_s, "longest wait for discovery, s")->capture_default_str();
+  s->add_option("--segment-length", sc->segment_length_m,
+                "road-segment partitions of vehicle_state, m (each vehicle reads its own and the adjacent segments; "
+                "200 is a realistic choice); 0: off, every vehicle reads every other")
+      ->capture_default_str()->check(CLI::Range(0.0, 100000.0));
   s->add_flag("--json", *json, "one JSON object instead of the table");
   s->footer("Exit codes: 0 measured, 4 measured but not every vehicle heard every other, 3 failed, 2 bad options.");
   s->callback([sc, json, &context] { context.exit_code = scale(*sc, *json, install_stop_handlers()); });
@@ -271,6 +289,8 @@ void add_bench(CLI::App& app, Context& context) {
   p->add_option("--limit", peer->limit_s);
   p->add_option("--position", peer->position_m);
   p->add_option("--neighbours", peer->neighbours);
+  p->add_option("--lane", peer->lane);
+  p->add_option("--segment-length", peer->segment_length_m);
   p->add_option("--report", peer->report_path);
   p->callback([peer, &context] { context.exit_code = bench::run_peer(*peer, install_stop_handlers()); });
 }
