@@ -132,7 +132,7 @@ class CycloneBackend final : public Backend {
       return Status::ok;
     }
     const std::lock_guard<std::mutex> lock{segment_mutex_};
-    if (segment_ == k) {
+    if (segment_ == k && !readers_pending_) {
       return Status::ok;
     }
     if (state_writers_.count(k) == 0) {
@@ -148,10 +148,12 @@ class CycloneBackend final : public Backend {
       state_writers_.emplace(k, writer);
     }
     retiring_.erase(k);  // back into a segment it was leaving: its writer is current again
-    if (segment_) {
+    if (segment_ && *segment_ != k) {
       retiring_[*segment_] = handover_writes;
     }
+    segment_ = k;
     if (subscribes(config_, Topic::vehicle_state)) {
+      readers_pending_ = true;  // until every reader of the new range is there (a failed move is retried)
       for (const std::int32_t j : segments_read(k)) {
         if (state_readers_.count(j) == 0) {
           if (const Status s = create_segment_reader(j); s != Status::ok) {
@@ -168,8 +170,8 @@ class CycloneBackend final : public Backend {
         segment_peers_.drop_segment(it->first);
         it = state_readers_.erase(it);
       }
+      readers_pending_ = false;
     }
-    segment_ = k;
     return Status::ok;
   }
 
@@ -278,6 +280,7 @@ class CycloneBackend final : public Backend {
   bool segmented_ = false;
   std::mutex segment_mutex_;  // guards the members below
   std::optional<std::int32_t> segment_;
+  bool readers_pending_ = false;  // the last move did not make every reader of its range
   std::map<std::int32_t, dds_entity_t> state_writers_;  // segment -> its vehicle_state writer
   std::map<std::int32_t, int> retiring_;                // segment left -> samples before its writer is deleted
   std::map<std::int32_t, SegmentReader> state_readers_;
