@@ -1,6 +1,7 @@
 #include "fastdds_backend.hpp"
 
 #include <array>
+#include <map>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -13,6 +14,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "duration.hpp"
 #include "guarded_type.hpp"
@@ -36,6 +38,9 @@ constexpr int max_domain_id = 232;
 /// How long a closing backend waits for its reliable samples to be acknowledged, at most (a peer that died and is
 /// not yet removed never acknowledges).
 constexpr int linger_ms = 500;
+/// Road segments: samples written in the new segment before the writer of the segment left is deleted (2 s at
+/// 20 Hz; the same as the Cyclone DDS adapter, docs/transport.md).
+constexpr int handover_writes = 40;
 /// Caps max_instances so that max_instances * depth stays far inside the int32 Fast DDS uses.
 constexpr std::int32_t max_instances_limit = 1 << 20;
 
@@ -118,10 +123,7 @@ class FastddsBackend final : public Backend {
     if (message.valueless_by_exception()) return Status::invalid_argument;
     if (segmented_ && topic_of(message) == Topic::vehicle_state) {
       if (!key_fits(message)) return Status::invalid_argument;
-      const std::lock_guard<std::mutex> lock(segment_mutex_);
-      if (state_writer_ == nullptr) return Status::unavailable;  // before the first move_to_segment
-      auto sample = to_wire(std::get<VehicleState>(message));
-      return to_status(state_writer_->write(&sample, dds::HANDLE_NIL));
+      return write_in_segment(std::get<VehicleState>(message));
     }
     dds::DataWriter* writer = writers_[message.index()];
     if (writer == nullptr) return Status::not_supported;
@@ -136,18 +138,31 @@ class FastddsBackend final : public Backend {
 
   const char* vendor() const noexcept override { return "fastdds"; }
 
-  /// @brief Road segments: the vehicle_state writer has a publisher of its own, whose PARTITION is s<k>.<id>, and
-  /// the vehicle_state readers a subscriber of their own, whose PARTITION is s<j>, s<j>.* for j = k-1..k+1. Fast DDS
-  /// 2.9 changes both in place (set_qos): a peer's writer that moves within the segments read stays matched (one
-  /// writer, one instance: the handover is silent), and one that leaves them is unmatched, so its vehicle is
-  /// reported lost (out of range) by the reader listener as any writer that left.
+  /// @brief Road segments, the same way as the Cyclone DDS adapter (docs/transport.md): a publisher (PARTITION
+  /// s<k>.<id>) and vehicle_state writer per segment written, the new one made and written to at once, the old one
+  /// deleted handover_writes samples later; a subscriber (PARTITION s<j>, s<j>.*) with the vehicle_state reader and
+  /// its watch reader per segment read, the new neighbour's made before the one out of range is deleted. Their peer
+  /// events go through SegmentPeers. (Publisher::set_qos of PARTITION, which Fast DDS 2.9 allows, deadlocked
+  /// inside Fast DDS, in PDP::addWriterProxyData, with several participants in one process: not used.)
   Status move_to_segment(std::int32_t k) override;
 
  private:
-  /// @return the PARTITION of the segment publisher for segment `k`.
-  dds::PublisherQos segment_publisher_qos(std::int32_t k) const;
-  /// @return the PARTITION of the segment subscriber for segment `k`.
-  static dds::SubscriberQos segment_subscriber_qos(std::int32_t k);
+  /// One segment's vehicle_state writer, or one segment's readers.
+  struct SegmentWriter {
+    dds::Publisher* publisher = nullptr;
+    dds::DataWriter* writer = nullptr;
+  };
+  struct SegmentReaders {
+    dds::Subscriber* subscriber = nullptr;
+    std::unique_ptr<ReaderListener> listener;
+  };
+  /// @brief Writes `state` in the current segment, then deletes the writers left handover_writes samples ago.
+  Status write_in_segment(const VehicleState& state);
+  /// @brief Makes segment `j`'s subscriber and readers (segment_mutex_ held). @return ok or why not.
+  Status open_segment_readers(std::int32_t j);
+  /// @brief Deletes a segment's publisher and writer, or its subscriber and readers.
+  void close(SegmentWriter& w);
+  void close(SegmentReaders& r);
 
   /// @return nothing, or why the type, topic and writer of `topic` (and its reader if `with_reader`) failed.
   std::optional<Error> open_topic(Topic topic, const BackendConfig& config, bool with_reader);
@@ -161,63 +176,116 @@ class FastddsBackend final : public Backend {
   std::array<dds::DataWriter*, topic_count> writers_{};
   BackendConfig config_;
   bool segmented_ = false;
+  bool subscribes_state_ = false;
   dds::Topic* state_topic_ = nullptr;  // the vehicle_state topic, when segmented
+  SegmentPeers segment_peers_{queue_};
   std::mutex segment_mutex_;           // guards the members below
   std::optional<std::int32_t> segment_;
-  dds::Publisher* state_publisher_ = nullptr;
-  dds::Subscriber* state_subscriber_ = nullptr;
-  dds::DataWriter* state_writer_ = nullptr;
+  bool readers_pending_ = false;  // the last move did not make every reader of its range
+  std::map<std::int32_t, SegmentWriter> state_writers_;   // segment -> its vehicle_state writer
+  std::map<std::int32_t, int> retiring_;                  // segment left -> samples before its writer is deleted
+  std::map<std::int32_t, SegmentReaders> state_readers_;  // segment read -> its readers
+  /// Listeners of deleted segment readers: kept until the participant is gone, in case Fast DDS still runs a
+  /// callback of theirs (a few hundred bytes per segment ever read).
+  std::vector<std::unique_ptr<ReaderListener>> retired_listeners_;
 };
 
-dds::PublisherQos FastddsBackend::segment_publisher_qos(std::int32_t k) const {
-  dds::PublisherQos qos = dds::PUBLISHER_QOS_DEFAULT;
-  const std::string name = segment_writer_partition(k, config_.partition);
-  qos.partition().push_back(name.c_str());
-  return qos;
+Status FastddsBackend::write_in_segment(const VehicleState& state) {
+  const std::lock_guard<std::mutex> lock(segment_mutex_);
+  if (!segment_) return Status::unavailable;  // before the first move_to_segment
+  auto sample = to_wire(state);
+  const Status s = to_status(state_writers_.at(*segment_).writer->write(&sample, dds::HANDLE_NIL));
+  for (auto it = retiring_.begin(); it != retiring_.end();) {
+    if (--it->second > 0) {
+      ++it;
+      continue;
+    }
+    if (auto w = state_writers_.find(it->first); w != state_writers_.end()) {
+      close(w->second);
+      state_writers_.erase(w);
+    }
+    it = retiring_.erase(it);
+  }
+  return s;
 }
 
-dds::SubscriberQos FastddsBackend::segment_subscriber_qos(std::int32_t k) {
-  dds::SubscriberQos qos = dds::SUBSCRIBER_QOS_DEFAULT;
-  for (const std::int32_t j : segments_read(k)) {
-    for (const std::string& name : segment_reader_partitions(j)) qos.partition().push_back(name.c_str());
+void FastddsBackend::close(SegmentWriter& w) {
+  if (w.publisher == nullptr) return;
+  (void)w.publisher->delete_contained_entities();
+  (void)participant_->delete_publisher(w.publisher);
+  w = SegmentWriter{};
+}
+
+void FastddsBackend::close(SegmentReaders& r) {
+  if (r.subscriber != nullptr) {
+    (void)r.subscriber->delete_contained_entities();
+    (void)participant_->delete_subscriber(r.subscriber);
+    r.subscriber = nullptr;
   }
-  return qos;
+  if (r.listener) retired_listeners_.push_back(std::move(r.listener));
+}
+
+Status FastddsBackend::open_segment_readers(std::int32_t j) {
+  dds::SubscriberQos qos = dds::SUBSCRIBER_QOS_DEFAULT;
+  for (const std::string& name : segment_reader_partitions(j)) qos.partition().push_back(name.c_str());
+  SegmentReaders r;
+  r.listener = std::make_unique<ReaderListener>(participant_->guid().guidPrefix, queue_,
+                                                config_.partition.empty() ? nullptr : &partitions_, &segment_peers_, j);
+  r.subscriber = participant_->create_subscriber(qos, nullptr, dds::StatusMask::none());
+  if (r.subscriber == nullptr) return Status::vendor_error;
+  dds::DataReader* reader = r.subscriber->create_datareader(state_topic_, reader_qos(Topic::vehicle_state, config_),
+                                                            r.listener.get(), r.listener->status_mask());
+  dds::DataReader* watch = reader == nullptr ? nullptr
+                                             : r.subscriber->create_datareader(state_topic_, watch_reader_qos(config_),
+                                                                               r.listener.get(),
+                                                                               ReaderListener::watch_status_mask());
+  if (watch == nullptr) {
+    close(r);
+    return Status::vendor_error;
+  }
+  state_readers_.emplace(j, std::move(r));
+  return Status::ok;
 }
 
 Status FastddsBackend::move_to_segment(std::int32_t k) {
   if (!segmented_) return Status::ok;
   const std::lock_guard<std::mutex> lock(segment_mutex_);
-  if (segment_ == k) return Status::ok;
-  const std::size_t index = static_cast<std::size_t>(Topic::vehicle_state);
-  if (state_publisher_ == nullptr) {
-    state_publisher_ = participant_->create_publisher(segment_publisher_qos(k), nullptr, dds::StatusMask::none());
-    if (state_publisher_ == nullptr) return Status::vendor_error;
-  } else if (const ReturnCode rc = state_publisher_->set_qos(segment_publisher_qos(k)); rc != ReturnCode::RETCODE_OK) {
-    return to_status(rc);
+  if (segment_ == k && !readers_pending_) return Status::ok;
+  if (state_writers_.count(k) == 0) {
+    dds::PublisherQos qos = dds::PUBLISHER_QOS_DEFAULT;
+    const std::string name = segment_writer_partition(k, config_.partition);
+    qos.partition().push_back(name.c_str());
+    SegmentWriter w;
+    w.publisher = participant_->create_publisher(qos, nullptr, dds::StatusMask::none());
+    if (w.publisher == nullptr) return Status::vendor_error;
+    w.writer = w.publisher->create_datawriter(state_topic_, writer_qos(Topic::vehicle_state, config_), nullptr,
+                                              dds::StatusMask::none());
+    if (w.writer == nullptr) {
+      close(w);
+      return config_.security.enabled() ? Status::unavailable : Status::vendor_error;
+    }
+    state_writers_.emplace(k, w);
   }
-  if (state_writer_ == nullptr) {
-    state_writer_ = state_publisher_->create_datawriter(state_topic_, writer_qos(Topic::vehicle_state, config_),
-                                                        nullptr, dds::StatusMask::none());
-    if (state_writer_ == nullptr) return Status::vendor_error;
-  }
-  if (listeners_[index] != nullptr) {
-    if (state_subscriber_ == nullptr) {
-      state_subscriber_ = participant_->create_subscriber(segment_subscriber_qos(k), nullptr, dds::StatusMask::none());
-      if (state_subscriber_ == nullptr) return Status::vendor_error;
-      dds::DataReader* reader =
-          state_subscriber_->create_datareader(state_topic_, reader_qos(Topic::vehicle_state, config_),
-                                               listeners_[index].get(), listeners_[index]->status_mask());
-      dds::DataReader* watch = reader == nullptr ? nullptr
-                                                 : state_subscriber_->create_datareader(
-                                                       state_topic_, watch_reader_qos(config_), listeners_[index].get(),
-                                                       ReaderListener::watch_status_mask());
-      if (watch == nullptr) return Status::vendor_error;
-    } else if (const ReturnCode rc = state_subscriber_->set_qos(segment_subscriber_qos(k));
-               rc != ReturnCode::RETCODE_OK) {
-      return to_status(rc);
+  retiring_.erase(k);  // back into a segment it was leaving: its writer is current again
+  if (segment_ && *segment_ != k) retiring_[*segment_] = handover_writes;
+  segment_ = k;
+  if (!subscribes_state_) return Status::ok;
+  readers_pending_ = true;  // until every reader of the new range is there (a failed move is retried)
+  for (const std::int32_t j : segments_read(k)) {
+    if (state_readers_.count(j) == 0) {
+      if (const Status s = open_segment_readers(j); s != Status::ok) return s;
     }
   }
-  segment_ = k;
+  for (auto it = state_readers_.begin(); it != state_readers_.end();) {
+    if (reads_segment(k, it->first)) {
+      ++it;
+      continue;
+    }
+    close(it->second);
+    segment_peers_.drop_segment(it->first);
+    it = state_readers_.erase(it);
+  }
+  readers_pending_ = false;
   return Status::ok;
 }
 
@@ -267,12 +335,9 @@ std::optional<Error> FastddsBackend::open_topic(Topic topic, const BackendConfig
 
   const std::size_t index = static_cast<std::size_t>(topic);
   if (segmented_ && topic == Topic::vehicle_state) {
-    // Its publisher, writer, subscriber and readers come with the first move_to_segment.
+    // Its publishers, writers, subscribers and readers come with move_to_segment.
     state_topic_ = dds_topic;
-    if (with_reader) {
-      listeners_[index] = std::make_unique<ReaderListener>(topic, participant_->guid().guidPrefix, queue_,
-                                                           config.partition.empty() ? nullptr : &partitions_);
-    }
+    subscribes_state_ = with_reader;
     return std::nullopt;
   }
   writers_[index] =

@@ -27,6 +27,23 @@ ReaderListener::ReaderListener(Topic topic, const eprosima::fastrtps::rtps::Guid
                                std::shared_ptr<IncomingQueue> queue, const WriterPartitions* partitions)
     : topic_(topic), own_(own), queue_(std::move(queue)), partitions_(partitions) {}
 
+ReaderListener::ReaderListener(const eprosima::fastrtps::rtps::GuidPrefix_t& own, std::shared_ptr<IncomingQueue> queue,
+                               const WriterPartitions* partitions, SegmentPeers* segments, std::int32_t segment)
+    : topic_(Topic::vehicle_state),
+      own_(own),
+      queue_(std::move(queue)),
+      partitions_(partitions),
+      segments_(segments),
+      segment_(segment) {}
+
+void ReaderListener::report(VehicleId id, bool alive) {
+  if (segments_ != nullptr) {
+    segments_->report(segment_, id, alive);
+  } else {
+    queue_->push(PeerEvent{std::move(id), alive});
+  }
+}
+
 std::optional<std::string> ReaderListener::partition_of(const dds::InstanceHandle_t& publication) const {
   if (partitions_ == nullptr) return std::nullopt;
   return partitions_->of(key_of(publication));
@@ -66,7 +83,7 @@ void ReaderListener::drain_vehicle_state(dds::DataReader& reader) {
     }
     VehicleState state = from_wire(sample);
     if (peers_.on_sample(instance, key_of(info.publication_handle), state.id)) {
-      queue_->push(PeerEvent{state.id, true});
+      report(state.id, true);
     }
     queue_->push(Message{std::move(state)}, partition_of(info.publication_handle));
   }
@@ -87,12 +104,12 @@ void ReaderListener::on_data_available(dds::DataReader* reader) {
 }
 
 void ReaderListener::instance_lost(const dds::InstanceHandle_t& instance) {
-  if (auto lost = peers_.on_instance_not_alive(key_of(instance))) queue_->push(PeerEvent{std::move(*lost), false});
+  if (auto lost = peers_.on_instance_not_alive(key_of(instance))) report(std::move(*lost), false);
 }
 
 void ReaderListener::writer_lost(const dds::InstanceHandle_t& writer) {
   std::lock_guard<std::mutex> lock(mutex_);
-  for (VehicleId& id : peers_.on_writer_lost(key_of(writer))) queue_->push(PeerEvent{std::move(id), false});
+  for (VehicleId& id : peers_.on_writer_lost(key_of(writer))) report(std::move(id), false);
 }
 
 void ReaderListener::on_liveliness_changed(dds::DataReader* /*reader*/, const dds::LivelinessChangedStatus& status) {

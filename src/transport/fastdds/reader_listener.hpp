@@ -7,12 +7,14 @@
 #include <fastdds/dds/core/status/StatusMask.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/rtps/common/GuidPrefix_t.hpp>
+#include <cstdint>
 #include <memory>
 #include <mutex>
 
 #include "peer_tracker.hpp"
 #include "writer_partitions.hpp"
 #include "row/transport/backend.hpp"
+#include "row/transport/segments.hpp"
 
 namespace row::transport::fastdds {
 
@@ -26,6 +28,11 @@ class ReaderListener final : public eprosima::fastdds::dds::DataReaderListener {
   /// @param partitions when not null (a partitioned backend), each message is pushed with its writer's partition.
   ReaderListener(Topic topic, const eprosima::fastrtps::rtps::GuidPrefix_t& own, std::shared_ptr<IncomingQueue> queue,
                  const WriterPartitions* partitions = nullptr);
+  /// @brief The listener of the vehicle_state readers of road segment `segment` (BackendConfig::segment_length_m):
+  /// as above, but its peer events go through `segments` (one event per peer across the segments read), not straight
+  /// to the queue. `segments` must outlive this listener's readers.
+  ReaderListener(const eprosima::fastrtps::rtps::GuidPrefix_t& own, std::shared_ptr<IncomingQueue> queue,
+                 const WriterPartitions* partitions, SegmentPeers* segments, std::int32_t segment);
 
   /// Takes every available sample (valid ones are pushed; on vehicle_state, dispose/unregister become losses).
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override;
@@ -56,6 +63,8 @@ class ReaderListener final : public eprosima::fastdds::dds::DataReaderListener {
   bool from_self(const eprosima::fastdds::dds::InstanceHandle_t& publication) const;
   /// @return the partition of the writer of a sample (Received::partition).
   std::optional<std::string> partition_of(const eprosima::fastdds::dds::InstanceHandle_t& publication) const;
+  /// Pushes PeerEvent{id, alive}, or reports it to segments_ when this is a segment's listener.
+  void report(VehicleId id, bool alive);
   /// Reports every vehicle that `writer` alone kept alive as lost.
   void writer_lost(const eprosima::fastdds::dds::InstanceHandle_t& writer);
   /// Reports the vehicle of `instance` lost if it was alive (the caller holds mutex_).
@@ -67,6 +76,8 @@ class ReaderListener final : public eprosima::fastdds::dds::DataReaderListener {
   const WriterPartitions* partitions_;  // the backend's, outlives this listener; null: no partitions
   std::mutex mutex_;   // serialises the callbacks (taken before the queue's own lock, never the other way round)
   PeerTracker peers_;  // vehicle_state only
+  SegmentPeers* segments_ = nullptr;  // not null: a road segment's listener
+  std::int32_t segment_ = 0;
 };
 
 }  // namespace row::transport::fastdds
