@@ -72,8 +72,9 @@ if(ROW_WITH_FASTDDS)
 endif()
 
 # Road-segment partitions of vehicle_state (row/transport/segments.hpp): the arithmetic, the names, the sender check and
-# the aggregation of peer events as unit tests; the OnDds case (three vehicles on 200 m segments: adjacent hear each
-# other, two apart do not, a move brings them together, a move away loses them) once per vendor through
+# the aggregation of peer events as unit tests; the OnDds case (three vehicle processes on 200 m segments: adjacent
+# hear each other, two apart do not, a move brings them together silently, a move away loses them, a killed one is
+# lost) once per vendor through
 # scripts/netns-run, each with a domain id of its own.
 add_executable(test_segments test_segments.cpp)
 target_link_libraries(test_segments PRIVATE row::transport GTest::gtest)
@@ -81,7 +82,8 @@ row_set_warnings(test_segments)
 gtest_discover_tests(test_segments TEST_FILTER "-OnDds.*" DISCOVERY_TIMEOUT 30 PROPERTIES LABELS transport TIMEOUT 60)
 function(row_add_segments_dds vendor domain)
   add_test(NAME transport_segments.${vendor}
-           COMMAND ${_netns} $<TARGET_FILE:test_segments> --vendor=${vendor} --domain=${domain} --gtest_filter=OnDds.*)
+           COMMAND ${_netns} $<TARGET_FILE:test_segments> --vendor=${vendor} --domain=${domain} --gtest_filter=OnDds.*
+                   ${ARGN})
   set_tests_properties(transport_segments.${vendor} PROPERTIES LABELS "transport;${vendor}" TIMEOUT 90
                        RESOURCE_LOCK dds PASS_REGULAR_EXPRESSION "PASSED  \\] 1 test\\.")
 endfunction()

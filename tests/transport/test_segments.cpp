@@ -1,16 +1,26 @@
 // Road-segment partitions of the vehicle_state topic (row/transport/segments.hpp, BackendConfig::segment_length_m).
 //   test_segments [--gtest_filter=...] [--vendor=cyclonedds|fastdds] [--domain=N]
-// The Segments*, SegmentPeers* and SegmentTransport* cases need no DDS (ctest runs them as unit tests). The OnDds cases
-// open three Transports of --vendor on --domain in this process; ctest runs them once per vendor through
-// scripts/netns-run, each with a domain id of its own. Every wait is bounded.
+// The Segments*, SegmentPeers* and SegmentTransport* cases need no DDS (ctest runs them as unit tests). The OnDds case
+// runs three vehicle processes (children of this one) of --vendor on --domain; ctest runs it once per vendor through
+// scripts/netns-run, each with a domain id of its own. Every wait is bounded; every child is killed by its pid and
+// reaped.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <functional>
 #include <limits>
 #include <map>
+#include <optional>
+#include <stdexcept>
 #include <set>
 #include <string>
 #include <thread>
@@ -229,39 +239,124 @@ TEST(SegmentTransport, TheSenderCheckReadsTheIdAfterTheFirstDot) {
   EXPECT_EQ(t.stats().refused[static_cast<std::size_t>(Refusal::wrong_partition)], 4u);
 }
 
-// ---- over DDS: three vehicles on a road of 200 m segments ----
+// ---- over DDS: three vehicle processes on a road of 200 m segments ----
+//
+// Each vehicle is a child process of its own (fork, before this process touches DDS): Fast DDS 2.9 deadlocks in
+// its intraprocess liveliness delivery (WLP, on the event threads) with three participants in one process, and
+// separate processes are what a fleet is. A child publishes its state at 20 Hz, and reports on a pipe what it hears:
+// "heard <id>" (the first state of <id> since the last "forget"), "alive <id>", "lost <id>" (peer events) and, at
+// "quit", "refused <n>". The parent sends "pos <m>", "forget" and "quit" on another pipe.
 
 constexpr double segment_m = 200.0;
+constexpr int child_limit_s = 80;  // a child ends by itself after this, whatever the parent does
 
-/// One vehicle: its Transport, its position, what it heard.
+/// The child: one vehicle. Never returns.
+[[noreturn]] void run_vehicle(const std::string& id, double position_m, int commands, int reports) {
+  auto say = [reports](const std::string& line) {
+    const std::string l = line + "\n";
+    (void)!::write(reports, l.data(), l.size());
+  };
+  BackendConfig c;
+  c.domain_id = g_domain;
+  c.participant_name = id;
+  c.partition = id;  // with the sender check
+  c.segment_length_m = segment_m;
+  auto made = Transport::open(g_vendor, c);
+  if (auto* e = std::get_if<Error>(&made)) {
+    say("error " + e->message);
+    ::_exit(2);
+  }
+  auto& t = *std::get<std::unique_ptr<Transport>>(made);
+  ::fcntl(commands, F_SETFL, ::fcntl(commands, F_GETFL) | O_NONBLOCK);
+  std::set<std::string> heard;
+  std::string pending;
+  std::vector<Incoming> in;
+  std::uint64_t seq = 0;
+  const auto end = Clock::now() + seconds{child_limit_s};
+  while (Clock::now() < end) {
+    char buf[256];
+    const ssize_t n = ::read(commands, buf, sizeof buf);
+    if (n == 0) break;  // the parent is gone
+    if (n > 0) pending.append(buf, static_cast<std::size_t>(n));
+    for (std::size_t nl; (nl = pending.find('\n')) != std::string::npos;) {
+      const std::string cmd = pending.substr(0, nl);
+      pending.erase(0, nl + 1);
+      if (cmd.rfind("pos ", 0) == 0) position_m = std::atof(cmd.c_str() + 4);
+      if (cmd == "forget") heard.clear();
+      if (cmd == "quit") {
+        say("refused " + std::to_string(t.stats().refused_total()));
+        ::_exit(0);
+      }
+    }
+    VehicleState s = state_of(id, position_m);
+    s.seq = ++seq;
+    if (const Status st = t.publish(s, now()); st != Status::ok) say(std::string{"publish "} + to_string(st));
+    const auto step_end = Clock::now() + milliseconds{50};
+    while (Clock::now() < step_end) {
+      t.wait_for(milliseconds{10});
+      in.clear();
+      t.drain(now(), in);
+      for (const auto& item : in) {
+        if (const auto* e = std::get_if<PeerEvent>(&item)) {
+          say((e->alive ? "alive " : "lost ") + e->peer);
+        } else if (const auto* v = std::get_if<VehicleState>(&std::get<Message>(item))) {
+          if (heard.insert(v->id).second) say("heard " + v->id);
+        }
+      }
+    }
+  }
+  ::_exit(3);
+}
+
+/// The parent's view of one vehicle process.
 struct Car {
   std::string id;
-  double position_m = 0.0;
-  std::unique_ptr<Transport> transport;
-  std::uint64_t seq = 0;
-  std::set<std::string> heard;               // ids of which a state arrived
-  std::map<std::string, bool> alive;         // the last peer event of each id
-  std::map<std::string, int> lost_events;    // PeerEvent{id, false} counted per id
+  pid_t pid = -1;
+  int commands = -1;  // write end
+  int reports = -1;   // read end
+  std::string pending;
+  std::set<std::string> heard;
+  std::map<std::string, bool> alive;       // the last peer event of each id
+  std::map<std::string, int> lost_events;  // PeerEvent{id, false} counted per id
+  std::vector<std::string> problems;       // "error ...", "publish ..." lines
+  std::optional<std::uint64_t> refused;
 };
 
 class OnDds : public ::testing::Test {
  protected:
-  void add(const std::string& id, double position_m) {
-    BackendConfig c;
-    c.domain_id = g_domain;
-    c.participant_name = id;
-    c.partition = id;  // with the sender check
-    c.segment_length_m = segment_m;
-    c.liveliness_lease = milliseconds{1000};
-    auto made = Transport::open(g_vendor, c);
-    if (auto* e = std::get_if<Error>(&made)) {
-      ADD_FAILURE() << "open " << g_vendor << ": " << e->message;
-      return;
+  void TearDown() override {
+    for (auto& c : cars_) {
+      if (c.pid > 0) {
+        ::kill(c.pid, SIGKILL);
+        ::waitpid(c.pid, nullptr, 0);
+      }
+      if (c.commands >= 0) ::close(c.commands);
+      if (c.reports >= 0) ::close(c.reports);
     }
+  }
+  void add(const std::string& id, double position_m) {
+    int to_child[2];
+    int from_child[2];
+    ASSERT_EQ(::pipe(to_child), 0);
+    ASSERT_EQ(::pipe(from_child), 0);
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      ::close(to_child[1]);
+      ::close(from_child[0]);
+      for (auto& c : cars_) {
+        ::close(c.commands);
+        ::close(c.reports);
+      }
+      run_vehicle(id, position_m, to_child[0], from_child[1]);
+    }
+    ::close(to_child[0]);
+    ::close(from_child[1]);
     Car car;
     car.id = id;
-    car.position_m = position_m;
-    car.transport = std::move(std::get<std::unique_ptr<Transport>>(made));
+    car.pid = pid;
+    car.commands = to_child[1];
+    car.reports = from_child[0];
     cars_.push_back(std::move(car));
   }
   Car& car(const std::string& id) {
@@ -270,41 +365,56 @@ class OnDds : public ::testing::Test {
     }
     throw std::logic_error("no car " + id);
   }
-  /// Every car publishes its state and drains, at 20 Hz, until `done` holds or `limit` passes.
-  /// @return whether `done` held.
-  bool drive_until(const std::function<bool()>& done, Clock::duration limit) {
+  void tell(const std::string& id, const std::string& command) {
+    const std::string line = command + "\n";
+    ASSERT_EQ(::write(car(id).commands, line.data(), line.size()), static_cast<ssize_t>(line.size()));
+  }
+  /// Reads what the children report until `done` holds or `limit` passes. @return whether `done` held.
+  bool watch_until(const std::function<bool()>& done, Clock::duration limit) {
     const auto until = Clock::now() + limit;
-    std::vector<Incoming> in;
     for (;;) {
-      for (auto& c : cars_) {
-        VehicleState s = state_of(c.id, c.position_m);
-        s.seq = ++c.seq;
-        EXPECT_EQ(c.transport->publish(s, now()), Status::ok) << c.id;
-      }
-      const auto step_end = Clock::now() + milliseconds{50};
-      while (Clock::now() < step_end) {
-        std::this_thread::sleep_for(milliseconds{10});
-        for (auto& c : cars_) {
-          in.clear();
-          c.transport->drain(now(), in);
-          for (const auto& item : in) {
-            if (const auto* e = std::get_if<PeerEvent>(&item)) {
-              c.alive[e->peer] = e->alive;
-              if (!e->alive) ++c.lost_events[e->peer];
-            } else if (const auto* s = std::get_if<VehicleState>(&std::get<Message>(item))) {
-              c.heard.insert(s->id);
-            }
-          }
-        }
-      }
       if (done()) return true;
-      if (Clock::now() > until) return false;
+      const auto left = std::chrono::duration_cast<milliseconds>(until - Clock::now()).count();
+      if (left <= 0) return false;
+      std::vector<pollfd> fds;
+      for (auto& c : cars_) fds.push_back(pollfd{c.reports, POLLIN, 0});
+      if (::poll(fds.data(), fds.size(), static_cast<int>(std::min<long long>(left, 100))) <= 0) continue;
+      for (std::size_t i = 0; i < cars_.size(); ++i) {
+        if ((fds[i].revents & (POLLIN | POLLHUP)) == 0) continue;
+        char buf[512];
+        const ssize_t n = ::read(cars_[i].reports, buf, sizeof buf);
+        if (n <= 0) continue;
+        cars_[i].pending.append(buf, static_cast<std::size_t>(n));
+        parse(cars_[i]);
+      }
+    }
+  }
+  static void parse(Car& c) {
+    for (std::size_t nl; (nl = c.pending.find('\n')) != std::string::npos;) {
+      const std::string line = c.pending.substr(0, nl);
+      c.pending.erase(0, nl + 1);
+      if (std::getenv("ROW_TEST_VERBOSE") != nullptr) {
+        std::fprintf(stderr, "%.3f %s: %s\n", std::chrono::duration<double>(Clock::now().time_since_epoch()).count(),
+                     c.id.c_str(), line.c_str());
+      }
+      const std::size_t sp = line.find(' ');
+      const std::string what = line.substr(0, sp);
+      const std::string rest = sp == std::string::npos ? std::string{} : line.substr(sp + 1);
+      if (what == "heard") {
+        c.heard.insert(rest);
+      } else if (what == "alive") {
+        c.alive[rest] = true;
+      } else if (what == "lost") {
+        c.alive[rest] = false;
+        ++c.lost_events[rest];
+      } else if (what == "refused") {
+        c.refused = std::strtoull(rest.c_str(), nullptr, 10);
+      } else {
+        c.problems.push_back(line);
+      }
     }
   }
   bool hears(const std::string& a, const std::string& b) { return car(a).heard.count(b) > 0; }
-  void forget_heard() {
-    for (auto& c : cars_) c.heard.clear();
-  }
 
   std::vector<Car> cars_;
 };
@@ -315,40 +425,65 @@ TEST_F(OnDds, AdjacentSegmentsHearEachOtherTwoApartDoNotAndAMoveBringsThemTogeth
   add("c", 450.0);  // segment 2
   ASSERT_EQ(cars_.size(), 3u);
 
-  // Adjacent segments: a-b and b-c hear each other (bounded: discovery on loopback takes well under a second).
-  ASSERT_TRUE(drive_until([&] { return hears("a", "b") && hears("b", "a") && hears("b", "c") && hears("c", "b"); },
-                          seconds{15}))
+  // Adjacent segments: a-b and b-c hear each other (bounded: discovery on loopback takes about a second).
+  ASSERT_TRUE(watch_until([&] { return hears("a", "b") && hears("b", "a") && hears("b", "c") && hears("c", "b"); },
+                          seconds{20}))
       << "a<-b " << hears("a", "b") << " b<-a " << hears("b", "a") << " b<-c " << hears("b", "c") << " c<-b "
       << hears("c", "b");
-  // Two segments apart: a and c, matched with b already, never hear each other (a further second of traffic).
-  drive_until([] { return false; }, seconds{1});
+  // Two segments apart: a and c, matched with b already, do not hear each other (a further second of traffic).
+  watch_until([] { return false; }, seconds{1});
   EXPECT_FALSE(hears("a", "c"));
   EXPECT_FALSE(hears("c", "a"));
-  EXPECT_EQ(car("b").alive["a"], true);
-  EXPECT_EQ(car("b").alive["c"], true);
+  EXPECT_TRUE(car("b").alive["a"]);
+  EXPECT_TRUE(car("b").alive["c"]);
 
   // c moves next to a (segment 2 -> 1): they hear each other within a bound; b, which reads segments 0-2, hears c
   // throughout and is never told that c was lost (the handover is silent).
-  car("c").position_m = 350.0;
-  forget_heard();
-  ASSERT_TRUE(drive_until([&] { return hears("a", "c") && hears("c", "a"); }, seconds{15}))
+  if (std::getenv("ROW_TEST_VERBOSE") != nullptr) std::fprintf(stderr, "c moves to 350\n");
+  tell("c", "pos 350");
+  tell("a", "forget");
+  tell("c", "forget");
+  ASSERT_TRUE(watch_until([&] { return hears("a", "c") && hears("c", "a"); }, seconds{20}))
       << "a<-c " << hears("a", "c") << " c<-a " << hears("c", "a");
-  drive_until([] { return false; }, seconds{3});  // past the Cyclone writer handover (40 samples, 2 s)
+  watch_until([] { return false; }, seconds{3});  // past the handover (the old writer goes 40 samples, 2 s, later)
   EXPECT_EQ(car("b").lost_events["c"], 0);
   EXPECT_EQ(car("a").lost_events["c"], 0);
-  EXPECT_EQ(car("b").alive["c"], true);
+  EXPECT_TRUE(car("b").alive["c"]);
+  EXPECT_TRUE(car("a").alive["c"]);
 
   // c drives away to segment 4: out of range of a (0) and b (1), which report it lost within a bound.
-  car("c").position_m = 850.0;
-  ASSERT_TRUE(drive_until([&] { return car("a").lost_events["c"] == 1 && car("b").lost_events["c"] == 1; },
-                          seconds{15}))
+  tell("c", "pos 850");
+  ASSERT_TRUE(watch_until([&] { return car("a").lost_events["c"] == 1 && car("b").lost_events["c"] == 1; },
+                          seconds{20}))
       << "a lost c " << car("a").lost_events["c"] << ", b lost c " << car("b").lost_events["c"];
-  EXPECT_EQ(car("a").alive["c"], false);
-  EXPECT_EQ(car("b").alive["c"], false);
-  EXPECT_EQ(car("a").alive["b"], true);  // b never moved: never lost
+  watch_until([] { return false; }, seconds{1});
+  EXPECT_FALSE(car("a").alive["c"]);
+  EXPECT_FALSE(car("b").alive["c"]);
+  EXPECT_TRUE(car("a").alive["b"]);  // b never moved: never lost
   EXPECT_EQ(car("b").lost_events["a"], 0);
 
-  for (auto& c : cars_) EXPECT_EQ(c.transport->stats().refused_total(), 0u) << c.id;
+  // b's process is killed: a, in the adjacent segment, reports it lost within a bound (the liveliness lease, 1 s).
+  ASSERT_EQ(::kill(car("b").pid, SIGKILL), 0);
+  ASSERT_EQ(::waitpid(car("b").pid, nullptr, 0), car("b").pid);
+  car("b").pid = -1;
+  ASSERT_TRUE(watch_until([&] { return car("a").lost_events["b"] == 1; }, seconds{15})) << "a never lost b";
+  ::close(car("b").commands);
+  ::close(car("b").reports);
+  cars_.erase(cars_.begin() + 1);  // b has nothing more to say
+
+  for (auto& c : cars_) tell(c.id, "quit");
+  ASSERT_TRUE(watch_until(
+      [&] {
+        for (auto& c : cars_) {
+          if (!c.refused) return false;
+        }
+        return true;
+      },
+      seconds{10}));
+  for (auto& c : cars_) {
+    EXPECT_EQ(*c.refused, 0u) << c.id;
+    EXPECT_TRUE(c.problems.empty()) << c.id << ": " << c.problems.front();
+  }
 }
 
 }  // namespace
