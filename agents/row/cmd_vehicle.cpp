@@ -17,6 +17,7 @@ void add_vehicle(CLI::App& app, Context& context) {
     std::string vendor_config;
     int wait_bound_ms = 10000;
     std::optional<std::int64_t> epoch_ns;
+    double segment_length_m = 0.0;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("vehicle", "Run one vehicle of a scenario as this process (row fleet starts these)");
@@ -28,6 +29,12 @@ void add_vehicle(CLI::App& app, Context& context) {
   cmd->add_option("--epoch-ns", o->epoch_ns,
                   "real-time scenarios: the wall-clock instant (ns since 1970, CLOCK_REALTIME) of run time 0; "
                   "default: now");
+  cmd->add_option("--segment-length", o->segment_length_m,
+                  "real-time scenarios: road-segment partitions of the vehicle_state topic, m (the vehicle reads only "
+                  "its own and the adjacent segments; docs/transport.md); 0: off. The lockstep clock counts every "
+                  "vehicle's samples and refuses it; a fleet's recorder and referee read the default partition and "
+                  "then do not see this vehicle's state")
+      ->capture_default_str()->check(CLI::Range(0.0, 100000.0));
   cmd->footer("Exit codes: 0 ok (a merging vehicle reached its target lane), 2 setup error, 3 clock lost, "
               "4 interrupted, 10 merge not completed, 11 merge aborted.");
   cmd->callback([o, &context] {
@@ -48,7 +55,13 @@ void add_vehicle(CLI::App& app, Context& context) {
       return;
     }
     const auto& me = plan->vehicles[index];
+    if (o->segment_length_m > 0.0 && plan->clock != scenario::ClockMode::realtime) {
+      std::cerr << "row vehicle: --segment-length needs a real-time scenario (the lockstep clock counts every "
+                   "vehicle's samples)\n";
+      return;
+    }
     transport::BackendConfig config;
+    config.segment_length_m = o->segment_length_m;
     config.domain_id = plan->domain_id;
     config.participant_name = me.setup.id;
     config.vendor_config_file = o->vendor_config;
