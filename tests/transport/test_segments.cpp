@@ -462,11 +462,12 @@ TEST_F(OnDds, AdjacentSegmentsHearEachOtherTwoApartDoNotAndAMoveBringsThemTogeth
   EXPECT_TRUE(car("a").alive["b"]);  // b never moved: never lost
   EXPECT_EQ(car("b").lost_events["a"], 0);
 
-  // b's process is killed: a, in the adjacent segment, reports it lost within a bound (the liveliness lease, 1 s).
+  // b's process is killed: a, in the adjacent segment, reports it lost within a bound (Fast DDS: the liveliness
+  // lease, 1 s; Cyclone DDS: its participant lease, 10 s, docs/transport.md).
   ASSERT_EQ(::kill(car("b").pid, SIGKILL), 0);
   ASSERT_EQ(::waitpid(car("b").pid, nullptr, 0), car("b").pid);
   car("b").pid = -1;
-  ASSERT_TRUE(watch_until([&] { return car("a").lost_events["b"] == 1; }, seconds{15})) << "a never lost b";
+  ASSERT_TRUE(watch_until([&] { return car("a").lost_events["b"] == 1; }, seconds{30})) << "a never lost b";
   ::close(car("b").commands);
   ::close(car("b").reports);
   cars_.erase(cars_.begin() + 1);  // b has nothing more to say

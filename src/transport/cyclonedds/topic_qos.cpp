@@ -97,8 +97,9 @@ QosPtr make_segment_writer_qos(const BackendConfig& config, std::int32_t k) {
     dds_qset_partition1(qos.get(), name.c_str());
     // No writer lease: Cyclone 0.10, when a writer with a lease is deleted (the one of the segment left), marks the
     // other writers of that participant not alive at their readers for a sample (a lost/alive pair at every
-    // handover, seen in transport_segments.cyclonedds). The participant's lease (make_participant_qos) does the
-    // lease's work instead: a killed or frozen process is lost within it.
+    // handover, seen in transport_segments.cyclonedds). A killed or frozen process is then lost when its
+    // participant's lease (Cyclone's default, 10 s) expires. (A participant lease of liveliness_lease, 1 s, made
+    // Cyclone crash in ddsi_delete_proxy_participant_by_guid with 100 vehicle processes on a loaded host.)
     dds_qset_liveliness(qos.get(), DDS_LIVELINESS_AUTOMATIC, DDS_INFINITY);
   }
   return qos;
@@ -121,12 +122,6 @@ QosPtr make_participant_qos(const BackendConfig& config) {
   }
   if (qos && config.security.enabled()) {
     set_security(qos.get(), config.security);
-  }
-  if (qos && config.segment_length_m > 0.0) {
-    // Road segments: the segment writers have no lease of their own (make_segment_writer_qos); the participant's
-    // lease is then the liveliness lease.
-    const auto lease = std::chrono::duration_cast<std::chrono::nanoseconds>(config.liveliness_lease);
-    dds_qset_liveliness(qos.get(), DDS_LIVELINESS_AUTOMATIC, static_cast<dds_duration_t>(lease.count()));
   }
   return qos;
 }

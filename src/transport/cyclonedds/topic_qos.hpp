@@ -48,16 +48,16 @@ QosPtr make_writer_qos(Topic t, const BackendConfig& config);
 QosPtr make_reader_qos(Topic t, const BackendConfig& config);
 
 /// @return the QoS of the vehicle_state writer of road segment `k` (BackendConfig::segment_length_m): the writer QoS
-///         with PARTITION {segment_writer_partition(k, config.partition)} and no liveliness lease (the participant
-///         has it, see the .cpp); null only when Cyclone cannot allocate.
+///         with PARTITION {segment_writer_partition(k, config.partition)} and no liveliness lease (the .cpp says
+///         why: a killed peer is then lost with its participant's lease, 10 s); null only when Cyclone cannot
+///         allocate.
 QosPtr make_segment_writer_qos(const BackendConfig& config, std::int32_t k);
 
 /// @return the QoS of the vehicle_state reader of road segment `j`: the reader QoS with PARTITION
 ///         {"s<j>", "s<j>.*"} (segment_reader_partitions); null only when Cyclone cannot allocate.
 QosPtr make_segment_reader_qos(const BackendConfig& config, std::int32_t j);
 
-/// @return the participant QoS: USER_DATA carries config.participant_name (shown by Cyclone's tools); with road
-///         segments, LIVELINESS automatic with config.liveliness_lease (the participant's lease); with
+/// @return the participant QoS: USER_DATA carries config.participant_name (shown by Cyclone's tools); with
 ///         config.security, the DDS Security properties (authentication, access control, cryptography). Null only when
 ///         Cyclone cannot allocate. Allocates; thread-safe.
 QosPtr make_participant_qos(const BackendConfig& config);
