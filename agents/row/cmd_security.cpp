@@ -6,7 +6,8 @@
 // DIR/ca_cert.pem, ca_key.pem            the CA (identity CA and permissions CA at once); keep ca_key.pem offline
 // DIR/governance.xml, governance.p7s     who may join and what is protected, and its signed form
 // DIR/<id>/cert.pem, key.pem             the identity of vehicle <id> (subject CN=<id>,O=row,C=NL)
-// DIR/<id>/permissions.xml, .p7s         <id> may publish only in partition <id>, subscribe everywhere
+// DIR/<id>/permissions.xml, .p7s         <id> may publish only in partition <id> (and s<k>.<id>, its road segments'
+//                                         state), subscribe everywhere
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/stat.h>
@@ -118,13 +119,14 @@ std::string governance_xml() {
   return x.str();
 }
 
-/// @return the permissions of identity `id`: publish every row topic in partition `id` only; subscribe to every
+/// @return the permissions of identity `id`: publish every row topic in partition `id` only (and in `s*.id`, the
+///         road-segment partitions of its state, docs/transport.md; ids have no '.'); subscribe to every
 ///         topic in every partition; deny the rest.
 std::string permissions_xml(const std::string& id, std::chrono::system_clock::time_point now) {
   using namespace std::chrono;
   std::ostringstream x;
   x << R"(<?xml version="1.0" encoding="UTF-8"?>
-<!-- Permissions of )" << id << R"( (docs/security.md): it may write only in the partition of its own id, so it cannot
+<!-- Permissions of )" << id << R"( (docs/security.md): it may write only in the partition of its own id (or s<k>.<id>), so it cannot
      publish a state, request or response in another vehicle's name; it may read every partition. -->
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
      xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_permissions.xsd">
@@ -144,7 +146,7 @@ std::string permissions_xml(const std::string& id, std::chrono::system_clock::ti
     x << "            <topic>" << topic_name(static_cast<Topic>(t)) << "</topic>\n";
   }
   x << R"(          </topics>
-          <partitions><partition>)" << id << R"(</partition></partitions>
+          <partitions><partition>)" << id << R"(</partition><partition>s*.)" << id << R"(</partition></partitions>
         </publish>
         <subscribe>
           <topics><topic>*</topic></topics>

@@ -191,6 +191,7 @@ TEST_F(Security, InitMakesEveryFileAndSignsThem) {
   const std::string text = permissions.str();
   EXPECT_NE(text.find("<subject_name>CN=car1,O=row,C=NL</subject_name>"), std::string::npos);  // no spaces
   EXPECT_NE(text.find("<partition>car1</partition>"), std::string::npos);
+  EXPECT_NE(text.find("<partition>s*.car1</partition>"), std::string::npos);  // its road segments' state
   std::string out;
   EXPECT_EQ(run_row({"security", "init", g_keys.fleet.string(), "--vehicles=car1"}, out), 2) << out;  // not over a CA
 }
