@@ -90,6 +90,15 @@ class Fleet {
     std::ifstream in(out_path_);
     return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   }
+  // Waits until the output holds `text`. @return whether it did within `limit`.
+  bool await_output(const std::string& text, Clock::duration limit) const {
+    const auto until = Clock::now() + limit;
+    while (Clock::now() < until) {
+      if (output().find(text) != std::string::npos) return true;
+      std::this_thread::sleep_for(milliseconds{20});
+    }
+    return false;
+  }
   // Waits until `n` vehicle processes run. @return their pids.
   std::vector<pid_t> await_vehicles(std::size_t n, Clock::duration limit) const {
     const auto until = Clock::now() + limit;
@@ -140,12 +149,14 @@ pid_t vehicle_with_index(const std::vector<pid_t>& kids, int index) {
 }
 
 // A vehicle killed mid-run is lost: the fleet names it, goes on without it to the end, and ends everything.
+// Mid-run is just after the join: 1200 steps follow, which no machine runs in the instant the kill takes (a fixed
+// sleep after the start was before the join on a loaded machine, and could be after the end on a fast one).
 TEST(FleetProcesses, AKilledVehicleIsLostAndTheRunGoesOn) {
-  Fleet fleet({"--vendor=" + g_options.vendor, "--until=30"});
+  Fleet fleet({"--vendor=" + g_options.vendor, "--until=120"});
   ASSERT_GT(fleet.pid(), 0);
   const auto kids = fleet.await_vehicles(21, seconds{20});
   ASSERT_EQ(kids.size(), 21U);
-  std::this_thread::sleep_for(seconds{2});  // mid-run
+  ASSERT_TRUE(fleet.await_output("Join: all 21 vehicles ready", seconds{60})) << fleet.output();
   const pid_t victim = vehicle_with_index(kids, 5);
   ASSERT_GT(victim, 0) << "no vehicle with --index=5";
   ASSERT_EQ(::kill(victim, SIGKILL), 0);
@@ -154,18 +165,18 @@ TEST(FleetProcesses, AKilledVehicleIsLostAndTheRunGoesOn) {
   EXPECT_EQ(code, 3) << out;  // a vehicle the scenario did not expect to lose
   EXPECT_NE(out.find("(pid " + std::to_string(victim) + ") was killed by signal"), std::string::npos) << out;
   EXPECT_NE(out.find("lost t3 at step"), std::string::npos) << out;  // index 5 is t3
-  EXPECT_NE(out.find("Run: completed after 300 steps"), std::string::npos) << out;
+  EXPECT_NE(out.find("Run: completed after 1200 steps"), std::string::npos) << out;
   for (pid_t k : kids) EXPECT_FALSE(alive(k)) << "vehicle process " << k << " outlived the fleet";
 }
 
 // A vehicle stopped mid-run (SIGSTOP) is lost after the loss bound; the run goes on and the stopped process is
 // ended with the rest.
 TEST(FleetProcesses, AFrozenVehicleIsLostAndTheFleetEndsCleanly) {
-  Fleet fleet({"--vendor=" + g_options.vendor, "--until=30", "--loss-bound=2"});
+  Fleet fleet({"--vendor=" + g_options.vendor, "--until=120", "--loss-bound=2"});
   ASSERT_GT(fleet.pid(), 0);
   const auto kids = fleet.await_vehicles(21, seconds{20});
   ASSERT_EQ(kids.size(), 21U);
-  std::this_thread::sleep_for(seconds{2});
+  ASSERT_TRUE(fleet.await_output("Join: all 21 vehicles ready", seconds{60})) << fleet.output();
   const pid_t frozen = vehicle_with_index(kids, 7);
   ASSERT_GT(frozen, 0);
   ASSERT_EQ(::kill(frozen, SIGSTOP), 0);
@@ -174,7 +185,7 @@ TEST(FleetProcesses, AFrozenVehicleIsLostAndTheFleetEndsCleanly) {
   EXPECT_EQ(code, 3) << out;
   EXPECT_NE(out.find("lost t5 at step"), std::string::npos) << out;  // index 7 is t5
   EXPECT_NE(out.find("no report within 2000 ms"), std::string::npos) << out;
-  EXPECT_NE(out.find("Run: completed after 300 steps"), std::string::npos) << out;
+  EXPECT_NE(out.find("Run: completed after 1200 steps"), std::string::npos) << out;
   for (pid_t k : kids) EXPECT_FALSE(alive(k)) << "vehicle process " << k << " outlived the fleet";
 }
 
