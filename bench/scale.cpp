@@ -176,7 +176,10 @@ std::variant<ScaleResult, std::string> run_scale(const ScaleOptions& o, Launcher
   Histogram ages(age_bin_us, age_bins);
   for (const auto& p : reports) {
     const auto report = parse_peer_report(read_text(p));
-    if (!report) return "no report from " + p.stem().string() + " (it did not end cleanly)";
+    if (!report) {  // one slow process at N = 100 must not void what the others measured
+      ++r.reports_missing;
+      continue;
+    }
     for (const auto& [index, n] : report->ages.bins()) ages.add_bin(index, n);
     r.refused += report->refused;
   }

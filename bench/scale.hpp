@@ -62,6 +62,9 @@ struct ScaleResult {
   double state_age_p99_ms = 0.0;
   double state_age_max_ms = 0.0;
   std::uint64_t refused = 0;           ///< samples refused by validation, all processes (expected 0)
+  /// Processes that wrote no report when stopped (not within the launcher's grace): their state ages and refusals
+  /// are missing from the figures above; everything else was measured on all N.
+  int reports_missing = 0;
 };
 
 /// @brief Runs the fleet of state publishers, measures, ends every process through `launcher`, removes its files.

@@ -127,7 +127,7 @@ int scale(const bench::ScaleOptions& o, bool json, const std::atomic<bool>& stop
                 {"discovery_s", discovery}, {"rss_mb_max", r.rss_mb_max}, {"rss_mb_median", r.rss_mb_median},
                 {"pss_mb_median", r.pss_mb_median},
                 {"cpu_percent_host", r.cpu_percent_host}, {"state_age_p99_ms", r.state_age_p99_ms},
-                {"state_age_max_ms", r.state_age_max_ms}, {"refused", r.refused}, {"window_s", o.window_s},
+                {"state_age_max_ms", r.state_age_max_ms}, {"refused", r.refused}, {"reports_missing", r.reports_missing}, {"window_s", o.window_s},
                 {"load_average_before", load_before}, {"load_average_after", load_now()},
                 {"cpus", bench::online_cpus()}});
     return r.discovery_s ? 0 : 4;
@@ -153,8 +153,10 @@ int scale(const bench::ScaleOptions& o, bool json, const std::atomic<bool>& stop
               "median %.1f MB\n", r.rss_mb_max, r.rss_mb_median, r.pss_mb_median);
   std::printf("  CPU, all vehicles, over %.0f s: %.1f %% of the host's %d processors (goal <= 60 %%)\n", o.window_s,
               r.cpu_percent_host, bench::online_cpus());
-  std::printf("  age of the newest neighbour state: p99 %.1f ms, max %.1f ms (goal p99 < 100 ms); refused %llu\n",
-              r.state_age_p99_ms, r.state_age_max_ms, static_cast<unsigned long long>(r.refused));
+  std::printf("  age of the newest neighbour state: p99 %.1f ms, max %.1f ms (goal p99 < 100 ms); refused %llu; "
+              "reports missing %d of %d\n",
+              r.state_age_p99_ms, r.state_age_max_ms, static_cast<unsigned long long>(r.refused), r.reports_missing,
+              r.vehicles);
   std::printf("  load average %.2f before, %.2f after\n", load_before, load_now());
   return r.discovery_s ? 0 : 4;
 }
