@@ -102,4 +102,10 @@ std::optional<std::string> run_to_completion(const std::string& name, const std:
   return std::nullopt;
 }
 
+std::string self_exe() {
+  char buf[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
+  return n > 0 ? std::string(buf, static_cast<std::size_t>(n)) : "row";
+}
+
 }  // namespace row::cli

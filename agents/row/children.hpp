@@ -47,6 +47,9 @@ class Children {
   std::vector<Running> running_;
 };
 
+/// The path of the running `row` binary (/proc/self/exe), to start more of itself; "row" if it cannot be read.
+std::string self_exe();
+
 /// Runs argv[0] (a path, or a name looked up in PATH) to its end, for at most `bound`; past it the program is ended
 /// (SIGTERM, then SIGKILL) and reaped. @return std::nullopt when it exited with code 0, otherwise why not.
 std::optional<std::string> run_to_completion(const std::string& name, const std::vector<std::string>& argv,

@@ -24,12 +24,6 @@
 namespace row::cli {
 namespace {
 
-std::string self_exe() {
-  char buf[4096];
-  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
-  return n > 0 ? std::string(buf, static_cast<std::size_t>(n)) : "row";
-}
-
 /// The benchmarks' children: `row bench peer ARGS`, each tracked by its pid, all ended and reaped on every path.
 class PeerLauncher final : public bench::Launcher {
  public:

@@ -8,6 +8,7 @@
 #include <iomanip>
 #include <iostream>
 
+#include "children.hpp"
 #include "commands.hpp"
 #include "fleet_run.hpp"
 #include "hosts_file.hpp"
@@ -18,12 +19,6 @@
 
 namespace row::cli {
 namespace {
-
-std::string self_exe() {
-  char buf[4096];
-  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
-  return n > 0 ? std::string(buf, static_cast<std::size_t>(n)) : "row";
-}
 
 const char* outcome_of(const fleet::MergeTally& t) {
   if (!t.last_status) return "no move";
