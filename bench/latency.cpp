@@ -163,6 +163,9 @@ std::variant<LatencyResult, std::string> run_latency(const LatencyOptions& o, La
   Ego ego(t);
   const Time discovered_by = std::min(end, monotonic_now() + discovery_bound);
   if (!ego.heard_responder(discovered_by, stop)) return std::string{"the responder was never heard"};
+  // From here V_ego wakes only for a response addressed to it, as V_f2 only for a request addressed to it (peer.cpp);
+  // the background states are drained with the next response or at the next state step.
+  t.set_wake_filter(transport::wake_on_negotiation_for(raw_requester_id));
   // Warm-up, not measured: the first raw echo (its endpoints have matched) and one answered negotiation.
   std::uint64_t raw_id = 1;
   while (!pinger->ping(raw_id++, seconds{1})) {

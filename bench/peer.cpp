@@ -86,6 +86,10 @@ int run_vehicle(const PeerOptions& o, const std::atomic<bool>& stop) {
   }
   auto& t = *std::get<std::unique_ptr<transport::Transport>>(opened);
   const bool responds = o.role == "responder";
+  // Woken only for what it must answer at once (a responder: a request addressed to it); everything else is drained
+  // at its 20 Hz step, as `row vehicle` in real time does, instead of a wake-up per received sample.
+  t.set_wake_filter(responds ? transport::wake_on_negotiation_for(o.id)
+                             : transport::IncomingQueue::WakeFilter{[](const transport::Incoming&) { return false; }});
   ResponderEndpoint responder(o.id, std::make_unique<RationalResponder>());
   Rng rng(1);
   Neighbours neighbours(o.neighbours);

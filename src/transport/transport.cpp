@@ -12,6 +12,16 @@ std::uint64_t TransportStats::refused_total() const noexcept {
   return std::accumulate(refused.begin(), refused.end(), std::uint64_t{0});
 }
 
+IncomingQueue::WakeFilter wake_on_negotiation_for(VehicleId self) {
+  return [self = std::move(self)](const Incoming& item) {
+    const auto* message = std::get_if<Message>(&item);
+    if (message == nullptr) return false;
+    if (const auto* request = std::get_if<MergeRequest>(message)) return request->to == self;
+    if (const auto* response = std::get_if<MergeResponse>(message)) return response->to == self;
+    return false;
+  };
+}
+
 Transport::Transport(std::unique_ptr<Backend> backend, std::shared_ptr<IncomingQueue> queue, ValidationLimits limits,
                      double segment_length_m)
     : backend_(std::move(backend)), queue_(std::move(queue)), limits_(limits), segment_length_m_(segment_length_m) {}

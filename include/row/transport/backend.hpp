@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <condition_variable>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -52,16 +53,27 @@ class IncomingQueue {
   void take(std::vector<Incoming>& out);
   /// The same, with each item's partition.
   void take(std::vector<Received>& out);
-  /// Blocks until the queue is not empty or `timeout` has passed (wall clock, for process loops only).
-  /// @return true when something is queued.
+  /// Blocks until an item that wakes (set_wake_filter; by default every item) was pushed since the last take, or
+  /// `timeout` has passed (wall clock, for process loops only).
+  /// @return true when something is queued (waking or not).
   bool wait_for(std::chrono::nanoseconds timeout);
   /// Wakes every waiter (used at shutdown).
   void interrupt();
+
+  /// Says of a pushed item whether it ends a wait_for; called on the pushing (vendor) thread under the queue's lock,
+  /// so it must be cheap, must not block and must not throw.
+  using WakeFilter = std::function<bool(const Incoming&)>;
+  /// @brief From now on only the items `filter` passes wake a waiter; the others are queued as before and taken by
+  /// the next take(), but wake nobody (a vehicle that drains at its own step anyway is not woken once per sample).
+  /// An empty filter (the default): every item wakes. Thread-safe. Allocates (the copy of the filter).
+  void set_wake_filter(WakeFilter filter);
 
  private:
   std::mutex mutex_;
   std::condition_variable ready_;
   std::deque<Received> items_;
+  WakeFilter wake_filter_;
+  std::size_t waking_ = 0;  // items queued since the last take that the filter passed
   bool interrupted_ = false;
 };
 

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -31,6 +32,11 @@ struct TransportStats {
   std::uint64_t peer_events = 0;
   std::uint64_t refused_total() const noexcept;
 };
+
+/// @return a wake filter (Transport::set_wake_filter) that passes only the negotiation messages addressed to `self`:
+/// a MergeRequest or a MergeResponse whose `to` is `self`. Unvalidated items are judged as they come (validation
+/// still runs in drain); a forged one costs at most a wake-up.
+IncomingQueue::WakeFilter wake_on_negotiation_for(VehicleId self);
 
 class Transport;
 using TransportOrError = std::variant<std::unique_ptr<Transport>, Error>;
@@ -59,8 +65,16 @@ class Transport {
   /// `s<k>.<id>` names the sender after its first '.'). Never blocks. Allocates.
   void drain(Time now, std::vector<Incoming>& out);
 
-  /// Blocks until something was received or `timeout` passed (wall clock; for process loops).
+  /// Blocks until something that wakes (set_wake_filter; by default anything) was received or `timeout` passed
+  /// (wall clock; for process loops). @return true when something is queued.
   bool wait_for(std::chrono::nanoseconds timeout) { return queue_->wait_for(timeout); }
+
+  /// @brief Which arrivals end wait_for early (IncomingQueue::set_wake_filter): by default every one, which a
+  /// lockstep vehicle needs (it counts the step's samples as they come). A vehicle that drains at its own step
+  /// anyway wakes only for what it must answer at once (wake_on_negotiation_for), or for nothing (a filter that
+  /// returns false): the rest is drained at its next step, and no thread is woken per state sample. Drain is
+  /// unchanged: it returns everything received, waking or not.
+  void set_wake_filter(IncomingQueue::WakeFilter filter) { queue_->set_wake_filter(std::move(filter)); }
 
   const TransportStats& stats() const noexcept { return stats_; }
   /// The raw backend, for fault agents that must write what validation would refuse.
