@@ -79,6 +79,7 @@ int run_vehicle(const PeerOptions& o, const std::atomic<bool>& stop) {
   config.domain_id = o.domain;
   config.participant_name = o.id;
   config.segment_length_m = o.segment_length_m;
+  config.best_effort_state = true;  // a real-time vehicle, as `row vehicle` of a real-time scenario
   auto opened = transport::Transport::open(o.vendor, config);
   if (auto* e = std::get_if<transport::Error>(&opened)) {
     std::fprintf(stderr, "row bench peer %s: %s\n", o.id.c_str(), e->message.c_str());

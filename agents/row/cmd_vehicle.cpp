@@ -62,6 +62,9 @@ void add_vehicle(CLI::App& app, Context& context) {
     }
     transport::BackendConfig config;
     config.segment_length_m = o->segment_length_m;
+    // Real time: the newest state supersedes the old, so this vehicle reads states best-effort (no ACKNACKs, no
+    // repairs; docs/transport.md). Lockstep needs every state of a step: reliable, the default.
+    config.best_effort_state = plan->clock == scenario::ClockMode::realtime;
     config.domain_id = plan->domain_id;
     config.participant_name = me.setup.id;
     config.vendor_config_file = o->vendor_config;

@@ -26,4 +26,12 @@ TopicQos qos_of(Topic t) noexcept {
   return {};
 }
 
+TopicQos reader_qos_of(Topic t, const BackendConfig& config) noexcept {
+  // Outside lockstep the newest state supersedes the old: a best-effort reader of a reliable writer matches (RxO:
+  // offered reliable >= requested best effort, offered transient-local >= requested volatile), sends no ACKNACK
+  // and is sent no HEARTBEAT, and the writer keeps serving its reliable readers as before.
+  if (t == Topic::vehicle_state && config.best_effort_state) return {false, false, 1};
+  return qos_of(t);
+}
+
 }  // namespace row::transport

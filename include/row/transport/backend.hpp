@@ -84,7 +84,8 @@ struct TopicQos {
   std::int32_t depth = 1;  ///< keep-last depth per instance
 };
 
-/// @return the project's QoS for a topic: state keep-last 1 best-effort... see the definition.
+/// @return the project's QoS of a topic's writers (and, unless BackendConfig::best_effort_state, of its readers):
+///         reliable, transient-local, keep-last 4 or 16 (docs/transport.md, "Topics", gives each choice).
 TopicQos qos_of(Topic t) noexcept;
 
 /// DDS Security with the OMG builtin plugins: authentication (builtin.PKI-DH), access control
@@ -127,8 +128,19 @@ struct BackendConfig {
   /// and read from segments k-1, k, k+1 only; the backend has no vehicle_state writer until the first
   /// move_to_segment. A peer that leaves every segment read is reported lost (out of range).
   double segment_length_m = 0.0;
+  /// Real-time vehicles: read the vehicle_state topic best-effort (volatile, keep-last 1; reader_qos_of). The
+  /// writers stay reliable and transient-local, so this reader still matches every writer and the reliable readers
+  /// of others (lockstep vehicles, the fleet's referee and recorder) are served as before; only this backend's
+  /// readers neither acknowledge nor ask for repairs: a lost state is superseded by the next one 50 ms later.
+  /// false (the default): reliable, as every other topic; lockstep fleets need it (every state of a step counts).
+  bool best_effort_state = false;
   SecurityFiles security;  ///< DDS Security; all empty: off.
 };
+
+/// @return the QoS of the readers of topic `t` under `config`: qos_of(t), except vehicle_state when
+///         config.best_effort_state: best effort, volatile (a best-effort reader gets no history), keep-last 1 (the
+///         newest state is the one that matters). Thread-safe, allocates nothing.
+TopicQos reader_qos_of(Topic t, const BackendConfig& config) noexcept;
 
 class Backend {
  public:

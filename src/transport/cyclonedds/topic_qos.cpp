@@ -37,9 +37,8 @@ void set_security(dds_qos_t* qos, const SecurityFiles& files) {
 /// How long a reliable write may block on a full writer history before it fails with a timeout.
 constexpr dds_duration_t reliable_max_blocking = DDS_MSECS(100);
 
-/// @brief Sets the policies that topic, writer and reader share.
-void set_common(dds_qos_t* qos, Topic t, const BackendConfig& config) noexcept {
-  const TopicQos q = qos_of(t);
+/// @brief Sets the policies that topic, writer and reader share, from `q` (qos_of or reader_qos_of).
+void set_common(dds_qos_t* qos, const TopicQos& q, const BackendConfig& config) noexcept {
   if (q.reliable) {
     dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, reliable_max_blocking);
   } else {
@@ -50,21 +49,21 @@ void set_common(dds_qos_t* qos, Topic t, const BackendConfig& config) noexcept {
   dds_qset_resource_limits(qos, DDS_LENGTH_UNLIMITED, config.max_instances, q.depth);
 }
 
-/// @return a new QoS object with the shared policies of topic `t` set, or null.
-QosPtr make_common(Topic t, const BackendConfig& config) {
+/// @return a new QoS object with the shared policies `q` set, or null.
+QosPtr make_common(const TopicQos& q, const BackendConfig& config) {
   QosPtr qos{dds_create_qos()};
   if (qos) {
-    set_common(qos.get(), t, config);
+    set_common(qos.get(), q, config);
   }
   return qos;
 }
 
 }  // namespace
 
-QosPtr make_topic_qos(Topic t, const BackendConfig& config) { return make_common(t, config); }
+QosPtr make_topic_qos(Topic t, const BackendConfig& config) { return make_common(qos_of(t), config); }
 
 QosPtr make_writer_qos(Topic t, const BackendConfig& config) {
-  QosPtr qos = make_common(t, config);
+  QosPtr qos = make_common(qos_of(t), config);
   if (!qos) {
     return qos;
   }
@@ -80,7 +79,7 @@ QosPtr make_writer_qos(Topic t, const BackendConfig& config) {
 }
 
 QosPtr make_reader_qos(Topic t, const BackendConfig& config) {
-  QosPtr qos = make_common(t, config);
+  QosPtr qos = make_common(reader_qos_of(t, config), config);  // best effort for vehicle_state when asked
   if (qos) {
     dds_qset_ignorelocal(qos.get(), DDS_IGNORELOCAL_PARTICIPANT);
     if (!config.partition.empty()) {

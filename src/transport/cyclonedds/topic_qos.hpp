@@ -8,6 +8,7 @@
 /// | TopicQos::transient_local    | DURABILITY TRANSIENT_LOCAL / VOLATILE                                 |
 /// | TopicQos::depth              | HISTORY KEEP_LAST depth; RESOURCE_LIMITS max_samples_per_instance     |
 /// | BackendConfig::max_instances | RESOURCE_LIMITS max_instances (max_samples unlimited)                 |
+/// | best_effort_state            | vehicle_state readers: reader_qos_of (BEST_EFFORT, VOLATILE, depth 1) |
 /// | liveliness_lease             | vehicle_state writers: LIVELINESS AUTOMATIC, lease                    |
 /// | (the inproc semantics)       | IGNORELOCAL PARTICIPANT: a backend does not hear its own samples      |
 /// | BackendConfig::partition     | writers: PARTITION {partition}; readers: PARTITION {"*"}              |

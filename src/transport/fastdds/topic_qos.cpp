@@ -21,8 +21,7 @@ std::int32_t depth_of(const TopicQos& wanted) { return wanted.depth > 0 ? wanted
 
 /// The settings writer and reader QoS share (both types have the same policy accessors); `depth` per instance.
 template <typename Qos>
-void apply_common(Qos& qos, Topic topic, const BackendConfig& config, std::int32_t depth) {
-  const TopicQos wanted = qos_of(topic);
+void apply_common(Qos& qos, const TopicQos& wanted, const BackendConfig& config, std::int32_t depth) {
   qos.reliability().kind = wanted.reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
   qos.durability().kind = wanted.transient_local ? dds::TRANSIENT_LOCAL_DURABILITY_QOS : dds::VOLATILE_DURABILITY_QOS;
   qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
@@ -46,7 +45,7 @@ dds::DataWriterQos writer_qos(Topic topic, const BackendConfig& config) {
   // Readers keep the topic's depth; a transient-local writer keeps it too (late joiners get only that many).
   const std::int32_t depth =
       wanted.reliable && !wanted.transient_local ? std::max(depth_of(wanted), writer_repair_depth) : depth_of(wanted);
-  apply_common(qos, topic, config, depth);
+  apply_common(qos, wanted, config, depth);
   use_xcdr1(qos.representation());
   qos.reliable_writer_qos().times.heartbeatPeriod = to_duration(std::chrono::milliseconds{heartbeat_period_ms});
   qos.reliable_writer_qos().times.nackResponseDelay = to_duration(std::chrono::milliseconds{1});
@@ -64,7 +63,8 @@ dds::DataWriterQos writer_qos(Topic topic, const BackendConfig& config) {
 
 dds::DataReaderQos reader_qos(Topic topic, const BackendConfig& config) {
   dds::DataReaderQos qos = dds::DATAREADER_QOS_DEFAULT;
-  apply_common(qos, topic, config, depth_of(qos_of(topic)));
+  const TopicQos wanted = reader_qos_of(topic, config);  // best effort for vehicle_state when asked
+  apply_common(qos, wanted, config, depth_of(wanted));
   use_xcdr1(qos.type_consistency().representation);
   qos.reliable_reader_qos().times.heartbeatResponseDelay = to_duration(std::chrono::milliseconds{1});
   if (topic == Topic::vehicle_state) {

@@ -31,8 +31,9 @@ namespace row::transport::fastdds {
 ///         (make_backend checks). Does not read a clock; allocates nothing beyond the returned value.
 eprosima::fastdds::dds::DataWriterQos writer_qos(Topic topic, const BackendConfig& config);
 
-/// @return the QoS of the reader of `topic`, compatible with writer_qos(topic, config) of a peer with the same
-///         liveliness lease or a shorter one.
+/// @return the QoS of the reader of `topic` (reader_qos_of: best effort, volatile, depth 1 for vehicle_state with
+///         config.best_effort_state), compatible with writer_qos(topic, config) of a peer with the same liveliness
+///         lease or a shorter one.
 eprosima::fastdds::dds::DataReaderQos reader_qos(Topic topic, const BackendConfig& config);
 
 /// @return the QoS of the vehicle_state watch reader: best effort, keep-last 1, deadline config.liveliness_lease.
