@@ -52,12 +52,20 @@ std::vector<std::string> split_commas(std::string_view list) {
   }
 }
 
-// The reliability timings of config/cyclonedds-loopback.xml: a lost sample is repaired within tens of
-// milliseconds, far inside the protocol's 3 s feedback window (docs/transport-cyclonedds.md).
+// Across hosts, not the loopback file's timings (20 ms heartbeats, 10 ms NACK delay, 1 MB receive buffers): with
+// 100 participants every multicast heartbeat reaches every process and asks each for an ACKNACK, and while the
+// fleet discovers itself nearly every writer has a reader that has not acknowledged yet. Measured on 2 cores
+// (docs/deployment.md, "Measured"): the processes then spend their time on heartbeats and acknowledgements, their
+// sockets overflow (10% of the datagrams dropped, every drop repaired again), and 100 vehicles never join. Slower
+// heartbeats, larger receive buffers and a participant lease that outlasts a starved start (Cyclone's default is
+// 10 s: a proxy participant whose announcements waited longer in a queue was deleted and discovered again, 5717
+// times in one run) are what made 100 vehicles join. A lost sample waits for the next heartbeat (up to 2 s) instead
+// of 100 ms: a lockstep step takes longer then, the run stays the same.
 constexpr const char* cyclone_internal = R"(    <Internal>
-      <HeartbeatInterval min="5ms" minsched="10ms" max="100ms">20ms</HeartbeatInterval>
+      <HeartbeatInterval min="50ms" minsched="200ms" max="2s">500ms</HeartbeatInterval>
       <NackDelay>10ms</NackDelay>
-      <AutoReschedNackDelay>200ms</AutoReschedNackDelay>
+      <AutoReschedNackDelay>1s</AutoReschedNackDelay>
+      <SocketReceiveBufferSize min="4MB"/>
     </Internal>
     <Tracing>
       <Verbosity>warning</Verbosity>
@@ -178,7 +186,9 @@ std::variant<std::string, Error> cyclonedds_network_xml(const NetworkSettings& s
     for (const auto& p : s.peers) x << "        <Peer address=\"" << p << "\"/>\n";
     x << "      </Peers>\n";
   }
-  x << "      <SPDPInterval>1s</SPDPInterval>\n"
+  x << "      <LeaseDuration>" << std::chrono::duration_cast<std::chrono::seconds>(network_participant_lease).count()
+    << "s</LeaseDuration>\n"
+    << "      <SPDPInterval>1s</SPDPInterval>\n"
     << "    </Discovery>\n"
     << cyclone_internal << "  </Domain>\n"
     << "</CycloneDDS>\n";
@@ -261,6 +271,7 @@ std::optional<Error> use_network(const NetworkSettings& settings, std::string_vi
   if (vendor == "fastdds") xml = fastdds_network_xml(settings, address_of);
   if (auto* e = std::get_if<Error>(&xml)) return *e;
   config.vendor_config_text = std::get<std::string>(std::move(xml));
+  config.liveliness_lease = std::max(config.liveliness_lease, network_liveliness_lease);
   return std::nullopt;
 }
 

@@ -114,8 +114,12 @@ TEST(CycloneNetworkXml, InterfaceUsesThatInterfaceWithMulticast) {
   EXPECT_NE(xml.find("<ParticipantIndex>none</ParticipantIndex>"), std::string::npos);
   EXPECT_EQ(xml.find("<Peer "), std::string::npos);
   EXPECT_EQ(xml.find("\"lo\""), std::string::npos);  // the one interface named, no other
-  EXPECT_NE(xml.find("<HeartbeatInterval min=\"5ms\" minsched=\"10ms\" max=\"100ms\">20ms</HeartbeatInterval>"),
+  // Not the loopback file's timings: what made 100 vehicles across three hosts join (docs/deployment.md).
+  EXPECT_NE(xml.find("<HeartbeatInterval min=\"50ms\" minsched=\"200ms\" max=\"2s\">500ms</HeartbeatInterval>"),
             std::string::npos);
+  EXPECT_NE(xml.find("<SocketReceiveBufferSize min=\"4MB\"/>"), std::string::npos);
+  EXPECT_NE(xml.find("<LeaseDuration>60s</LeaseDuration>"), std::string::npos);
+  EXPECT_EQ(std::chrono::duration_cast<std::chrono::seconds>(network_participant_lease).count(), 60);
 }
 
 TEST(CycloneNetworkXml, PeersTurnMulticastOffAndListEveryPeer) {
@@ -195,6 +199,22 @@ TEST(UseNetwork, FillsTheTextForEachVendorAndNothingElse) {
   EXPECT_FALSE(use_network(parsed("loopback"), "cyclonedds", untouched, table));
   EXPECT_FALSE(use_network(parsed("interface:rowmh-a0"), "inproc", untouched, table));
   EXPECT_TRUE(untouched.vendor_config_text.empty());
+  EXPECT_EQ(untouched.liveliness_lease, BackendConfig{}.liveliness_lease);
+}
+
+TEST(UseNetwork, AcrossHostsTheLivelinessLeaseIsAtLeastTheNetworkOne) {
+  for (const char* spec : {"interface:rowmh-a0", "peers:10.232.0.1@rowmh-a0"}) {
+    for (const char* vendor : {"cyclonedds", "fastdds"}) {
+      BackendConfig c;
+      ASSERT_EQ(c.liveliness_lease, std::chrono::milliseconds{1000});
+      EXPECT_FALSE(use_network(parsed(spec), vendor, c, table)) << spec << " " << vendor;
+      EXPECT_EQ(c.liveliness_lease, network_liveliness_lease) << spec << " " << vendor;
+    }
+  }
+  BackendConfig longer;
+  longer.liveliness_lease = network_liveliness_lease * 2;  // a longer one of one's own stays
+  EXPECT_FALSE(use_network(parsed("interface:rowmh-a0"), "cyclonedds", longer, table));
+  EXPECT_EQ(longer.liveliness_lease, network_liveliness_lease * 2);
 }
 
 TEST(UseNetwork, RefusesAFileAndANetworkTogetherAndAnUnknownVendor) {

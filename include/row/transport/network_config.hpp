@@ -23,6 +23,7 @@
 ///   // config.vendor_config_text now holds the XML; Transport::open("cyclonedds", config)
 /// @endcode
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -51,6 +52,19 @@ struct NetworkSettings {
 /// peer, so the number is a bound, not a wish.
 inline constexpr int peer_participants_per_host = 64;
 
+/// Across hosts (every spec but loopback), the least liveliness lease of a vehicle's state writer
+/// (BackendConfig::liveliness_lease, 1 s by default). With 1 s, every participant asserts its writers' liveliness to
+/// every other about once a second (Cyclone: a reliable ParticipantMessageData sample, acknowledged by each of the
+/// others), and a process that waits a second for a core has its writers declared not alive; measured with 100
+/// vehicles on 2 cores, that alone kept the fleet from joining (docs/deployment.md). A lockstep fleet notices a
+/// lost vehicle by its missing step reports (--loss-bound), not by liveliness; a real-time vehicle across hosts
+/// learns that a peer is gone after this lease.
+inline constexpr std::chrono::milliseconds network_liveliness_lease{30000};
+/// Across hosts, Cyclone's participant lease (Discovery/LeaseDuration; its default is 10 s): a participant that
+/// announced nothing for this long is forgotten with all its endpoints. Longer than any wait for a core in a large
+/// fleet's start-up; a process killed is forgotten by DDS this much later (row's own bounds notice it first).
+inline constexpr std::chrono::milliseconds network_participant_lease{60000};
+
 /// @brief Parses a spec (grammar above). Pure; allocates.
 /// @return the settings, or Error{invalid_argument} naming what is wrong (an unknown kind, an interface name that
 ///         is empty, longer than 15 characters or holds characters other than letters, digits and `._-`, an address
@@ -66,7 +80,9 @@ using InterfaceAddress = std::function<std::optional<std::string>(const std::str
 /// @brief The first IPv4 address of `interface` on this host (getifaddrs), or std::nullopt. Thread-safe.
 std::optional<std::string> interface_ipv4(const std::string& interface);
 
-/// @brief The Cyclone DDS configuration for `settings`, with the timings of config/cyclonedds-loopback.xml.
+/// @brief The Cyclone DDS configuration for `settings`: heartbeats of 500 ms (50 ms to 2 s), 4 MB socket receive
+/// buffers (the host's net.core.rmem_max must allow them) and a participant lease of network_participant_lease,
+/// not the loopback file's timings (network_config.cpp says why).
 /// @return the XML; "" for loopback (the shipped default applies); Error{invalid_argument} for discovery_server.
 ///         Pure; allocates.
 std::variant<std::string, Error> cyclonedds_network_xml(const NetworkSettings& settings);
@@ -80,7 +96,8 @@ std::variant<std::string, Error> fastdds_network_xml(const NetworkSettings& sett
                                                      const InterfaceAddress& address_of = interface_ipv4);
 
 /// @brief Sets `config.vendor_config_text` to the XML of `settings` for `vendor` ("cyclonedds" or "fastdds";
-/// nothing to do for "inproc" and for loopback).
+/// nothing to do for "inproc" and for loopback), and raises `config.liveliness_lease` to at least
+/// network_liveliness_lease.
 /// @return std::nullopt, or the Error of the generator; Error{invalid_argument} as well when `config` already names
 ///         a vendor_config_file (a file of one's own and a generated network are two answers to one question).
 std::optional<Error> use_network(const NetworkSettings& settings, std::string_view vendor, BackendConfig& config,
