@@ -164,6 +164,7 @@ void add_fleet(CLI::App& app, Context& context) {
     double startup_s = 20.0;
     double step_s = 10.0;
     double loss_s = 5.0;
+    double spawn_interval_s = 0.0;
     std::string hosts;
     std::size_t part = 0;
   };
@@ -181,6 +182,11 @@ void add_fleet(CLI::App& app, Context& context) {
   cmd->add_option("--loss-bound", o->loss_s,
                   "a vehicle silent this long while others report is lost and the run goes on without it, wall s")
       ->capture_default_str();
+  cmd->add_option("--spawn-interval", o->spawn_interval_s,
+                  "lockstep: wall s between starting two vehicles of this host (0: all at once); large fleets join "
+                  "faster a few at a time (docs/deployment.md)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 60.0));
   auto* hosts = cmd->add_option("--hosts", o->hosts,
                                  "a hosts file (idl/row/hosts.proto): one lockstep run split over several hosts, "
                                  "`row fleet --hosts FILE --part K` on host K (docs/deployment.md)");
@@ -246,6 +252,7 @@ void add_fleet(CLI::App& app, Context& context) {
     settings.startup_bound = std::chrono::milliseconds{static_cast<long long>(o->startup_s * 1000)};
     settings.step_bound = std::chrono::milliseconds{static_cast<long long>(o->step_s * 1000)};
     settings.loss_bound = std::chrono::milliseconds{static_cast<long long>(o->loss_s * 1000)};
+    settings.spawn_interval = std::chrono::milliseconds{static_cast<long long>(o->spawn_interval_s * 1000)};
     settings.progress = !o->quiet && ::isatty(2);
     settings.spawn = !o->no_spawn;
     settings.secure = o->plan.secure;  // docs/security.md

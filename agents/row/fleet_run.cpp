@@ -95,6 +95,42 @@ bool starts(const FleetSettings& settings, std::size_t i) {
 
 bool lane_change_outcome(const ChildExit& e) { return e.code == 0 || e.code == 10 || e.code == 11; }
 
+/// Starts this host's vehicles, one every settings.spawn_interval (all at once when it is zero or the run is real
+/// time): call start_due() from the supervision loop.
+class Spawner {
+ public:
+  Spawner(const scenario::Plan& plan, const FleetSettings& settings, long long epoch_ns, Children& children)
+      : plan_(plan), settings_(settings), epoch_ns_(epoch_ns), children_(children) {
+    paced_ = plan.clock == scenario::ClockMode::lockstep && settings.spawn_interval.count() > 0;
+    skip();
+  }
+  /// Starts every vehicle that is due. @return an error message when one could not be started.
+  std::optional<std::string> start_due() {
+    while (next_ < plan_.vehicles.size() && (!paced_ || Clock::now() >= due_)) {
+      const std::size_t i = next_++;
+      skip();
+      if (auto error = children_.spawn(plan_.vehicles[i].setup.id, vehicle_argv(settings_, i, epoch_ns_))) {
+        return error;
+      }
+      due_ = Clock::now() + settings_.spawn_interval;
+    }
+    return std::nullopt;
+  }
+  bool done() const noexcept { return next_ >= plan_.vehicles.size(); }
+
+ private:
+  void skip() {
+    while (next_ < plan_.vehicles.size() && !starts(settings_, next_)) ++next_;
+  }
+  const scenario::Plan& plan_;
+  const FleetSettings& settings_;
+  long long epoch_ns_;
+  Children& children_;
+  bool paced_ = false;
+  std::size_t next_ = 0;
+  Clock::time_point due_ = Clock::now();
+};
+
 }  // namespace
 
 FleetResult run_part(const scenario::Plan& plan, const FleetSettings& settings, const std::atomic<bool>& stop) {
@@ -104,21 +140,19 @@ FleetResult run_part(const scenario::Plan& plan, const FleetSettings& settings, 
   const auto epoch_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
                             (std::chrono::system_clock::now() + std::chrono::seconds{2}).time_since_epoch())
                             .count();
-  for (std::size_t i = 0; i < plan.vehicles.size(); ++i) {
-    if (!starts(settings, i)) continue;
-    if (auto error = children.spawn(plan.vehicles[i].setup.id, vehicle_argv(settings, i, epoch_ns))) {
-      result.end = FleetResult::End::setup_error;
-      result.why = *error;
-      break;
-    }
-  }
+  Spawner spawner(plan, settings, epoch_ns, children);
   std::vector<ChildExit> exits;
   std::optional<Clock::time_point> first_exit;
   const auto follow = settings.step_bound + settings.loss_bound + std::chrono::seconds{5};
-  while (result.end == FleetResult::End::completed && children.running() > 0) {
+  while (result.end == FleetResult::End::completed && (children.running() > 0 || !spawner.done())) {
     if (stop.load()) {
       result.end = FleetResult::End::interrupted;
       result.why = "interrupted";
+      break;
+    }
+    if (auto error = spawner.start_due()) {
+      result.end = FleetResult::End::setup_error;
+      result.why = *error;
       break;
     }
     for (auto& e : children.poll()) exits.push_back(std::move(e));
@@ -220,14 +254,12 @@ FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings,
   const auto epoch = std::chrono::system_clock::now() + std::chrono::seconds{2};
   const auto epoch_ns =
       std::chrono::duration_cast<std::chrono::nanoseconds>(epoch.time_since_epoch()).count();
-  for (std::size_t i = 0; i < plan.vehicles.size(); ++i) {
-    if (!starts(settings, i)) continue;
-    if (auto error = children.spawn(plan.vehicles[i].setup.id, vehicle_argv(settings, i, epoch_ns))) {
-      result.end = FleetResult::End::setup_error;
-      result.why = *error;
-      children.end_all(std::chrono::milliseconds{2000});
-      return finish(result);
-    }
+  Spawner spawner(plan, settings, epoch_ns, children);
+  if (auto error = spawner.start_due()) {
+    result.end = FleetResult::End::setup_error;
+    result.why = *error;
+    children.end_all(std::chrono::milliseconds{2000});
+    return finish(result);
   }
 
   std::vector<transport::Incoming> in;
@@ -241,6 +273,11 @@ FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings,
     if (stop.load()) {
       result.end = FleetResult::End::interrupted;
       result.why = "interrupted";
+      break;
+    }
+    if (auto error = spawner.start_due()) {
+      result.end = FleetResult::End::setup_error;
+      result.why = *error;
       break;
     }
     t.wait_for(std::chrono::milliseconds{20});

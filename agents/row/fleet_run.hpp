@@ -31,6 +31,11 @@ struct FleetSettings {
   /// A vehicle whose report of a step has not come within this, while others' did, is lost: the run goes on
   /// without it. (When nobody reports, the run has stalled: step_bound.)
   std::chrono::milliseconds loss_bound{5000};
+  /// Lockstep: wall time between starting two vehicles of this host; zero starts them all at once. A large fleet
+  /// started at once floods every participant with the discovery of all the others at the same moment
+  /// (docs/deployment.md, "Measured"); started a few at a time, each newcomer joins participants that are idle
+  /// enough to answer it. Real-time runs start every vehicle at once (they share an epoch).
+  std::chrono::milliseconds spawn_interval{0};
 };
 
 struct FleetResult {
