@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <fcntl.h>
@@ -139,6 +140,52 @@ TEST(FleetProcesses, TwentyOneProcessesRunOneHundredSteps) {
   EXPECT_EQ(code, 0) << out;
   EXPECT_NE(out.find("Run: completed after 100 steps"), std::string::npos) << out;
   EXPECT_NE(out.find("Collisions: none"), std::string::npos) << out;
+}
+
+// @return when process `pid` started, in clock ticks since boot (/proc/PID/stat, field 22); -1 if it is gone.
+long long start_ticks(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string stat;
+  std::getline(in, stat);
+  const auto close = stat.rfind(')');
+  if (close == std::string::npos) return -1;
+  std::istringstream fields(stat.substr(close + 2));  // field 3 on
+  std::string f;
+  for (int i = 3; i <= 22 && fields >> f; ++i) {
+    if (i == 22) return std::stoll(f);
+  }
+  return -1;
+}
+
+// --spawn-interval: the vehicles start one by one, at least the interval apart (the spread of their start times
+// can only grow on a loaded machine), and the run is the same: the trace digest of the paced run is the one of a
+// run started at once.
+TEST(FleetProcesses, APacedStartStartsTheVehiclesApartAndRunsTheSame) {
+  auto digest = [](const std::string& out) {
+    const auto at = out.find("digest ");
+    return at == std::string::npos ? std::string{} : out.substr(at + 7, 16);
+  };
+  Fleet at_once({"--vendor=" + g_options.vendor, "--until=1"});
+  ASSERT_GT(at_once.pid(), 0);
+  ASSERT_EQ(at_once.wait(seconds{120}), 0) << at_once.output();
+  const std::string reference = digest(at_once.output());
+  ASSERT_EQ(reference.size(), 16u) << at_once.output();
+
+  Fleet paced({"--vendor=" + g_options.vendor, "--until=1", "--spawn-interval=0.2", "--startup-bound=60"});
+  ASSERT_GT(paced.pid(), 0);
+  const auto kids = paced.await_vehicles(21, seconds{60});  // lockstep vehicles stay until the closing tick
+  ASSERT_EQ(kids.size(), 21u) << paced.output();
+  long long first = -1, last = -1;
+  for (pid_t k : kids) {
+    const long long t = start_ticks(k);
+    ASSERT_GE(t, 0);
+    first = first < 0 ? t : std::min(first, t);
+    last = std::max(last, t);
+  }
+  const double spread_s = static_cast<double>(last - first) / static_cast<double>(::sysconf(_SC_CLK_TCK));
+  EXPECT_GE(spread_s, 20 * 0.2 - 0.05) << "21 vehicles 0.2 s apart started within " << spread_s << " s";
+  ASSERT_EQ(paced.wait(seconds{120}), 0) << paced.output();
+  EXPECT_EQ(digest(paced.output()), reference) << paced.output();
 }
 
 pid_t vehicle_with_index(const std::vector<pid_t>& kids, int index) {
