@@ -56,7 +56,7 @@ std::vector<std::string> split_commas(std::string_view list) {
 // 100 participants every multicast heartbeat reaches every process and asks each for an ACKNACK, and while the
 // fleet discovers itself nearly every writer has a reader that has not acknowledged yet. Measured on 2 cores
 // (docs/deployment.md, "Measured"): the processes then spend their time on heartbeats and acknowledgements, their
-// sockets overflow (10% of the datagrams dropped, every drop repaired again), and 100 vehicles never join. Slower
+// sockets overflow (6% of the datagrams dropped, each drop repaired again), and 100 vehicles never join. Slower
 // heartbeats, larger receive buffers and a participant lease that outlasts a starved start (Cyclone's default is
 // 10 s: a proxy participant whose announcements waited longer in a queue was deleted and discovered again, 5717
 // times in one run) are what made 100 vehicles join. A lost sample waits for the next heartbeat (up to 2 s) instead
