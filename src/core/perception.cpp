@@ -1,6 +1,8 @@
 #include "row/core/perception.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 namespace row {
 
@@ -8,7 +10,18 @@ bool occupies_lane(const VehicleState& v, LaneIndex lane) noexcept {
   return v.lane == lane || (v.target_lane != v.lane && v.target_lane == lane);
 }
 
-Neighbours find_neighbours(const VehicleState& ego, LaneIndex origin, LaneIndex target, const Perception& perceived,
+namespace {
+
+bool slot_less(const Perception::LaneSlot& a, const Perception::LaneSlot& b) noexcept {
+  if (a.lane != b.lane) return a.lane < b.lane;
+  if (a.position_m != b.position_m) return a.position_m < b.position_m;
+  return a.item < b.item;
+}
+
+// The reference definition, by a walk over every vehicle in id order: the nearest in each lane and direction (the
+// first in id order of equally near ones). The lane index below gives the same answer; this one stands when a
+// position is not finite.
+Neighbours walk_neighbours(const VehicleState& ego, LaneIndex origin, LaneIndex target, const Perception& perceived,
                            double horizon_m) {
   Neighbours n;
   auto closer = [&](const Perceived* current, const Perceived& candidate) {
@@ -29,6 +42,106 @@ Neighbours find_neighbours(const VehicleState& ego, LaneIndex origin, LaneIndex 
     }
   }
   return n;
+}
+
+// The leader and the follower of `ego` in `lane`, from the lane index: walk_neighbours' answer. Ahead (position >
+// ego's, so dx > 0) the distance |dx| grows with the position, behind (dx <= 0) it shrinks: the nearest is next to
+// the ego's place in the lane's slots, and equally near ones (equal dx, possibly from distinct positions by rounding)
+// sit next to each other; of those the first in id order is the lowest item.
+void lane_neighbours(const VehicleState& ego, LaneIndex lane, const Perception& perceived,
+                     const std::vector<Perception::LaneSlot>& index, double horizon_m, const Perceived*& leader,
+                     const Perceived*& follower) {
+  const auto lane_less = [](const Perception::LaneSlot& s, std::int64_t l) { return s.lane < l; };
+  const auto first = std::lower_bound(index.begin(), index.end(), std::int64_t{lane}, lane_less);
+  const auto last = std::lower_bound(first, index.end(), std::int64_t{lane} + 1, lane_less);
+  const double x = ego.position_m;
+  const auto ahead = std::upper_bound(first, last, x,
+                                      [](double v, const Perception::LaneSlot& s) { return v < s.position_m; });
+  const auto items = perceived.begin();
+  auto pick = [&](const Perception::LaneSlot& s, const Perceived*& best, double& best_d, std::uint32_t& best_item,
+                  double d) {
+    const auto& item = items[static_cast<std::ptrdiff_t>(s.item)];
+    if (item.first == ego.id) return;
+    if (best == nullptr || s.item < best_item) {
+      best = &item.second;
+      best_d = d;
+      best_item = s.item;
+    }
+  };
+  double best_d = 0.0;
+  std::uint32_t best_item = 0;
+  for (auto it = ahead; it != last; ++it) {
+    const double d = std::abs(it->position_m - x);
+    if (leader != nullptr && d != best_d) break;
+    pick(*it, leader, best_d, best_item, d);
+  }
+  if (leader != nullptr && best_d > horizon_m) leader = nullptr;
+  for (auto it = ahead; it != first;) {
+    --it;
+    const double d = std::abs(it->position_m - x);
+    if (follower != nullptr && d != best_d) break;
+    pick(*it, follower, best_d, best_item, d);
+  }
+  if (follower != nullptr && best_d > horizon_m) follower = nullptr;
+}
+
+}  // namespace
+
+const std::vector<Perception::LaneSlot>* Perception::lane_index() const {
+  if (!index_fresh_) {
+    const std::size_t n = size();
+    const auto items = Base::begin();
+    index_usable_ = true;
+    auto refresh = [&](LaneSlot& s) {
+      const VehicleState& v = items[static_cast<std::ptrdiff_t>(s.item)].second.state;
+      if (!std::isfinite(v.position_m)) index_usable_ = false;
+      s.position_m = v.position_m;
+      s.lane = !s.second ? std::int64_t{v.lane} : v.target_lane != v.lane ? std::int64_t{v.target_lane} : kNoLane;
+    };
+    if (index_.size() != 2 * n) {
+      index_.clear();
+      for (std::size_t i = 0; i < n; ++i) {
+        for (const bool second : {false, true}) {
+          LaneSlot s;
+          s.item = static_cast<std::uint32_t>(i);
+          s.second = second;
+          refresh(s);
+          index_.push_back(s);
+        }
+      }
+      if (index_usable_) std::sort(index_.begin(), index_.end(), slot_less);
+    } else {
+      for (auto& s : index_) refresh(s);
+      // Insertion sort: the previous order, with positions that moved a little, is nearly sorted.
+      if (index_usable_) {
+        for (std::size_t i = 1; i < index_.size(); ++i) {
+          const LaneSlot s = index_[i];
+          std::size_t j = i;
+          for (; j > 0 && slot_less(s, index_[j - 1]); --j) index_[j] = index_[j - 1];
+          index_[j] = s;
+        }
+      }
+    }
+    index_fresh_ = true;
+  }
+  return index_usable_ ? &index_ : nullptr;
+}
+
+Neighbours find_neighbours(const VehicleState& ego, LaneIndex origin, LaneIndex target, const Perception& perceived,
+                           double horizon_m) {
+  const auto* index = perceived.lane_index();
+  if (index == nullptr || !std::isfinite(ego.position_m)) {
+    return walk_neighbours(ego, origin, target, perceived, horizon_m);
+  }
+  Neighbours n;
+  lane_neighbours(ego, origin, perceived, *index, horizon_m, n.l1, n.f1);
+  if (target != origin) lane_neighbours(ego, target, perceived, *index, horizon_m, n.l2, n.f2);
+  return n;
+}
+
+Neighbours find_neighbours_by_walk(const VehicleState& ego, LaneIndex origin, LaneIndex target,
+                                   const Perception& perceived, double horizon_m) {
+  return walk_neighbours(ego, origin, target, perceived, horizon_m);
 }
 
 double gap_ahead(const VehicleState& ego, const VehicleState& leader, const Params& p) noexcept {

@@ -5,6 +5,8 @@
 
 #include "row/core/perception.hpp"
 
+#include "row/core/random.hpp"
+
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -196,6 +198,109 @@ TEST(FindNeighbours, TiesGoToTheFirstIdSoRunsAreReproducible) {
   add(p, vehicle("a", 80.0, kOrigin));
   const Neighbours n = find_neighbours(kEgo, kOrigin, kTarget, p, kParams.search_horizon_m);
   EXPECT_STREQ(id_of(n.l1), "a");
+}
+
+// --- the lane index: find_neighbours (binary search) against find_neighbours_by_walk (the definition) ----------------
+
+void expect_same(const Neighbours& a, const Neighbours& b, const std::string& where) {
+  EXPECT_EQ(a.l1, b.l1) << where << ": l1 " << id_of(a.l1) << " vs " << id_of(b.l1);
+  EXPECT_EQ(a.f1, b.f1) << where << ": f1 " << id_of(a.f1) << " vs " << id_of(b.f1);
+  EXPECT_EQ(a.l2, b.l2) << where << ": l2 " << id_of(a.l2) << " vs " << id_of(b.l2);
+  EXPECT_EQ(a.f2, b.f2) << where << ": f2 " << id_of(a.f2) << " vs " << id_of(b.f2);
+}
+
+TEST(FindNeighbours, TiesByRoundingGoToTheFirstIdToo) {
+  // Two distinct positions can be equally far from the ego once dx is rounded: with the ego at -1, dx of 1 and of
+  // the next double after 1 are both 2. The walk keeps the first by id; so must the index, which sees the further
+  // one second. The same behind the ego, at +1 and -1 and the double before -1.
+  const double near = 1.0;
+  const double far = std::nextafter(1.0, 2.0);
+  ASSERT_EQ(near - -1.0, far - -1.0) << "the scene needs two positions at one rounded distance";
+  Perception p;
+  add(p, vehicle("z_near", near, kOrigin));
+  add(p, vehicle("a_far", far, kOrigin));  // further by position, as far by dx, first by id: it is l1
+  add(p, vehicle("y_near", -near, kTarget));
+  add(p, vehicle("b_far", -far, kTarget));  // the same behind: f2
+  const VehicleState ahead_of = vehicle("ego", -1.0, kOrigin);
+  const VehicleState behind_of = vehicle("ego", 1.0, kOrigin);
+  Neighbours n = find_neighbours(ahead_of, kOrigin, kTarget, p, 100.0);
+  EXPECT_STREQ(id_of(n.l1), "a_far");
+  expect_same(n, find_neighbours_by_walk(ahead_of, kOrigin, kTarget, p, 100.0), "rounding tie ahead");
+  n = find_neighbours(behind_of, kOrigin, kTarget, p, 100.0);
+  EXPECT_STREQ(id_of(n.f2), "b_far");
+  expect_same(n, find_neighbours_by_walk(behind_of, kOrigin, kTarget, p, 100.0), "rounding tie behind");
+}
+
+TEST(FindNeighbours, NonFinitePositionsFallBackToTheWalk) {
+  Perception p = fig2_scene();
+  add(p, vehicle("nan", std::numeric_limits<double>::quiet_NaN(), kOrigin));
+  const Neighbours n = find_neighbours(kEgo, kOrigin, kTarget, p, kParams.search_horizon_m);
+  expect_same(n, find_neighbours_by_walk(kEgo, kOrigin, kTarget, p, kParams.search_horizon_m), "NaN in the map");
+  const VehicleState lost_ego = vehicle("ego", std::numeric_limits<double>::infinity(), kOrigin);
+  expect_same(find_neighbours(lost_ego, kOrigin, kTarget, p, kParams.search_horizon_m),
+              find_neighbours_by_walk(lost_ego, kOrigin, kTarget, p, kParams.search_horizon_m), "ego at infinity");
+}
+
+TEST(FindNeighbours, TheIndexFollowsEveryChangeToTheMap) {
+  // The index is rebuilt after a change: move a vehicle past the ego, start and end a lateral move, add and erase.
+  Perception p = fig2_scene();
+  auto check = [&](const std::string& where) {
+    expect_same(find_neighbours(kEgo, kOrigin, kTarget, p, kParams.search_horizon_m),
+                find_neighbours_by_walk(kEgo, kOrigin, kTarget, p, kParams.search_horizon_m), where);
+  };
+  check("fig2");
+  p["l1"].state.position_m = 45.0;  // l1 drops behind the ego: now f1
+  check("l1 moved behind");
+  EXPECT_STREQ(id_of(find_neighbours(kEgo, kOrigin, kTarget, p, kParams.search_horizon_m).f1), "l1");
+  p["side"].state.target_lane = kOrigin;  // side starts moving into the origin lane at 55: the new l1
+  check("side moving");
+  EXPECT_STREQ(id_of(find_neighbours(kEgo, kOrigin, kTarget, p, kParams.search_horizon_m).l1), "side");
+  p["side"].state.target_lane = kL0;
+  check("side back");
+  add(p, vehicle("aa_new", 51.0, kTarget));
+  check("inserted");
+  EXPECT_STREQ(id_of(find_neighbours(kEgo, kOrigin, kTarget, p, kParams.search_horizon_m).l2), "aa_new");
+  p.erase("aa_new");
+  check("erased");
+  for (auto& [id, v] : p) v.state.position_m += 1000.0;  // a write through the non-const iterator
+  check("all moved");
+  p.clear();
+  check("cleared");
+}
+
+TEST(FindNeighbours, AgreesWithTheWalkOnRandomScenes) {
+  // Seeded scenes on three lanes with ties in position, vehicles in lateral moves, the ego's own entry (at its
+  // position or, as a fleet may hold it, elsewhere), horizons small and large; each scene then moves, as a step does.
+  Rng rng(20261212);
+  for (int scene = 0; scene < 400; ++scene) {
+    Perception p;
+    const int count = 1 + static_cast<int>(rng.uniform() * 40.0);
+    for (int i = 0; i < count; ++i) {
+      const LaneIndex lane = static_cast<LaneIndex>(rng.uniform() * 3.0);
+      // Positions on a 2.5 m grid, so that equal positions (ties) are common.
+      const double x = std::floor(rng.uniform() * 200.0) * 2.5 - 250.0;
+      VehicleState v = vehicle("v" + std::to_string(static_cast<int>(rng.uniform() * 60.0)), x, lane);
+      if (rng.uniform() < 0.2) v.target_lane = lane == 0 ? 1 : lane - 1;
+      add(p, v);
+    }
+    VehicleState ego = vehicle("ego", std::floor(rng.uniform() * 200.0) * 2.5 - 250.0, kOrigin);
+    const double self = rng.uniform();
+    if (self < 0.4) add(p, ego);
+    if (self >= 0.4 && self < 0.6) add(p, vehicle("ego", ego.position_m + 7.5, kOrigin));
+    for (int step = 0; step < 5; ++step) {
+      for (const double horizon : {0.0, 2.5, 30.0, 200.0, 1e9}) {
+        for (const LaneIndex target : {kL0, kOrigin, kTarget}) {
+          expect_same(find_neighbours(ego, kOrigin, target, p, horizon),
+                      find_neighbours_by_walk(ego, kOrigin, target, p, horizon),
+                      "scene " + std::to_string(scene) + " step " + std::to_string(step) + " horizon " +
+                          std::to_string(horizon) + " target " + std::to_string(target));
+        }
+      }
+      for (auto& [id, v] : p) v.state.position_m += std::floor(rng.uniform() * 4.0) * 2.5;
+      ego.position_m += 5.0;
+      if (::testing::Test::HasFailure()) return;
+    }
+  }
 }
 
 TEST(OccupiesLane, OwnLaneAndTargetDuringAMove) {
