@@ -19,14 +19,19 @@ std::string metres(const char* what, double d, double limit) {
 
 }  // namespace
 
-std::vector<Collision> find_collisions(const std::vector<VehicleState>& states, Time now, const Params& p) {
+namespace {
+
+// find_collisions with the caller's scratch vectors (cleared here), so that a referee allocates nothing a step.
+std::vector<Collision> collisions_in(const std::vector<VehicleState>& states, Time now, const Params& p,
+                                     std::vector<std::size_t>& by_position,
+                                     std::vector<std::pair<std::size_t, std::size_t>>& close) {
   // Only vehicles less than a length apart can collide: sweep the states in position order, so a step costs
   // O(n log n), not O(n^2). The pairs come out in the order of the plain double loop over `states` (i < j).
-  std::vector<std::size_t> by_position(states.size());
+  by_position.resize(states.size());
   for (std::size_t i = 0; i < states.size(); ++i) by_position[i] = i;
   std::sort(by_position.begin(), by_position.end(),
             [&](std::size_t a, std::size_t b) { return states[a].position_m < states[b].position_m; });
-  std::vector<std::pair<std::size_t, std::size_t>> close;
+  close.clear();
   for (std::size_t k = 0; k < by_position.size(); ++k) {
     const VehicleState& a = states[by_position[k]];
     for (std::size_t m = k + 1; m < by_position.size(); ++m) {
@@ -47,6 +52,14 @@ std::vector<Collision> find_collisions(const std::vector<VehicleState>& states, 
     out.push_back(a_behind ? Collision{a.id, b.id, now} : Collision{b.id, a.id, now});
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<Collision> find_collisions(const std::vector<VehicleState>& states, Time now, const Params& p) {
+  std::vector<std::size_t> by_position;
+  std::vector<std::pair<std::size_t, std::size_t>> close;
+  return collisions_in(states, now, p, by_position, close);
 }
 
 const char* to_string(ViolationKind k) noexcept {
@@ -188,6 +201,7 @@ std::vector<VehicleState> Referee::one_state_each(const std::vector<VehicleState
 }
 
 bool Referee::vehicle_lost(const VehicleId& id) {
+  slots_valid_ = false;  // previous_ loses an entry: the ranks move
   lost_ids_.insert(id);
   intents_.erase(id);  // its intent, if any, contends no more: nobody can tell what it does
   const auto it = previous_.find(id);
@@ -248,7 +262,15 @@ void Referee::judge_lost_areas(Time now, const VehicleState& mover, bool starts,
 }
 
 bool Referee::all_distinct_and_present(const std::vector<VehicleState>& given) {
+  same_as_last_ = false;
   if (!lost_ids_.empty()) return false;
+  // The same ids in the same order as the last judge() that passed: distinct as they were.
+  if (slots_valid_ && given.size() == last_ids_.size() &&
+      std::equal(given.begin(), given.end(), last_ids_.begin(),
+                 [](const VehicleState& s, const VehicleId& id) { return s.id == id; })) {
+    same_as_last_ = true;
+    return true;
+  }
   ids_scratch_.clear();
   for (const auto& s : given) ids_scratch_.push_back(&s.id);
   std::sort(ids_scratch_.begin(), ids_scratch_.end(), [](const VehicleId* a, const VehicleId* b) { return *a < *b; });
@@ -272,7 +294,8 @@ void Referee::judge(Time now, const std::vector<VehicleState>& given) {
     phantoms.push_back(s);
   }
   // A move starts when a vehicle's target lane differs from its lane and did not at the previous judge().
-  std::vector<bool> started(states.size(), false);
+  std::vector<bool>& started = started_scratch_;
+  started.assign(states.size(), false);
   for (std::size_t i = 0; i < states.size(); ++i) {  // every start of this step is known before any move is judged
     const VehicleState& v = states[i];
     if (v.target_lane == v.lane) continue;
@@ -306,7 +329,7 @@ void Referee::judge(Time now, const std::vector<VehicleState>& given) {
       if (d < f) add({now, x.id, y.id, ViolationKind::closed_into_forbidden_area, metres("F(leader,f), Eq 1-1", d, f)});
     }
   }
-  now_colliding_ = find_collisions(states, now, p);
+  now_colliding_ = collisions_in(states, now, p, by_position_scratch_, close_scratch_);
   for (const auto& c : now_colliding_) {
     if (!collided_.insert({c.rear, c.front}).second) continue;
     JudgedCollision j{c, std::nullopt};
@@ -318,7 +341,20 @@ void Referee::judge(Time now, const std::vector<VehicleState>& given) {
     }
     collisions_.push_back(std::move(j));
   }
+  if (same_as_last_) {  // the same vehicles in the same order: their entries by rank, no lookup
+    const auto entries = previous_.begin();
+    for (std::size_t i = 0; i < states.size(); ++i) entries[static_cast<std::ptrdiff_t>(last_slots_[i])].second = states[i];
+    return;
+  }
   for (const auto& v : states) previous_[v.id] = v;
+  slots_valid_ = as_given;
+  if (!as_given) return;
+  last_ids_.resize(states.size());
+  last_slots_.resize(states.size());
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    last_ids_[i] = states[i].id;
+    last_slots_[i] = static_cast<std::size_t>(previous_.find(states[i].id) - previous_.begin());
+  }
 }
 
 }  // namespace row

@@ -73,13 +73,14 @@ FailureTrialResult run_failure_trial(const FailureTrialSetup& s, std::uint64_t s
   r.vehicles = world.vehicles().size();
   const LaneChangeStrategy& ego = *world.vehicles().front()->strategy();
   Referee referee(s.params);
-  world.on_message = [&](const Message& msg, Time) { referee.observe(msg); };
+  std::vector<VehicleState> states;  // every step's, in one buffer
+  world.on_sent = [&](const Message& msg, Time) { referee.observe(msg); };  // states: judged below
   for (;;) {
     const bool moving = ego.stats().started_at.has_value();
     if (world.now() >= s.time_cap + (moving ? kOutcomeGrace : Duration{})) break;
     world.step();
     ++r.steps;
-    const auto states = world.states();
+    world.states(states);
     referee.judge(world.now(), states);
     r.collisions = referee.collisions_now();
     if (!r.collisions.empty()) {

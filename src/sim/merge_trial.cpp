@@ -62,11 +62,12 @@ MergeTrialResult run_merge_trial(const MergeTrialSetup& s, std::uint64_t seed) {
   r.vehicles = world.vehicles().size();
   const Vehicle& ego = *world.vehicles().front();
   Referee referee(s.params);
-  world.on_message = [&](const Message& m, Time) { referee.observe(m); };
+  std::vector<VehicleState> states;  // every step's, in one buffer
+  world.on_sent = [&](const Message& m, Time) { referee.observe(m); };  // states: judged below
   while (world.now() < s.time_cap) {
     world.step();
     ++r.steps;
-    const auto states = world.states();
+    world.states(states);
     referee.judge(world.now(), states);
     r.collisions = referee.collisions_now();
     if (!r.collisions.empty() || ego.strategy()->finished()) break;

@@ -121,6 +121,17 @@ class Referee {
   std::set<VehicleId> lost_ids_;                                // vehicle_lost(), with a known last state or not
   std::map<VehicleId, VehicleState> lost_;                      // last judged state of each lost vehicle
   std::vector<const VehicleId*> ids_scratch_;                   // all_distinct_and_present(), kept to reuse its memory
+  // The ids of the last judge() that all_distinct_and_present() passed, in their order, and the rank of each in
+  // previous_: the next judge() of the same vehicles in the same order (every step of a run) needs no sort, and
+  // updates previous_ by rank.
+  std::vector<VehicleId> last_ids_;
+  std::vector<std::size_t> last_slots_;
+  bool slots_valid_ = false;
+  bool same_as_last_ = false;
+  // Scratch of judge() and find_collisions(), kept to reuse their memory.
+  std::vector<bool> started_scratch_;
+  std::vector<std::size_t> by_position_scratch_;
+  std::vector<std::pair<std::size_t, std::size_t>> close_scratch_;
 };
 
 }  // namespace row

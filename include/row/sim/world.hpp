@@ -48,11 +48,16 @@ class World {
   Vehicle* find(const VehicleId& id) noexcept;
   /// The states of the vehicles still running (crashed and frozen ones are not on the road's record any more).
   std::vector<VehicleState> states() const;
+  /// states() into `out` (cleared first), reusing its memory: what a trial's loop calls every step.
+  void states(std::vector<VehicleState>& out) const;
   /// Samples refused by validation, by reason, over all receivers.
   const std::array<std::uint64_t, transport::refusal_count>& refused() const noexcept { return refused_; }
 
   /// Called for every message sent, with the time it was sent.
   std::function<void(const Message&, Time)> on_message;
+  /// Called for every message a vehicle sent, but not for the states (which on_message sees too): what a referee
+  /// observes, without a copy of every state each step.
+  std::function<void(const Message&, Time)> on_sent;
 
  private:
   struct Receiver;
@@ -66,6 +71,13 @@ class World {
   std::vector<Receiver> receivers_;  // per vehicle, when channel faults are set
   Perception perception_;            // every vehicle's state at now_ (clean channels)
   std::vector<Message> in_flight_;   // sent during the previous step
+  std::vector<std::size_t> slots_;   // per vehicle, the rank of its id in perception_ (its entry never moves after add)
+  // Scratch of step(), kept to reuse their memory.
+  std::vector<Message> arrived_;
+  std::vector<Message> sent_;
+  std::vector<Message> raw_;
+  std::vector<Message> inbox_;
+  std::vector<Message> heard_;
   std::array<std::uint64_t, transport::refusal_count> refused_{};
 };
 
