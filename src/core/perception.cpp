@@ -51,9 +51,10 @@ Neighbours walk_neighbours(const VehicleState& ego, LaneIndex origin, LaneIndex 
 void lane_neighbours(const VehicleState& ego, LaneIndex lane, const Perception& perceived,
                      const std::vector<Perception::LaneSlot>& index, double horizon_m, const Perceived*& leader,
                      const Perceived*& follower) {
-  const auto lane_less = [](const Perception::LaneSlot& s, std::int64_t l) { return s.lane < l; };
-  const auto first = std::lower_bound(index.begin(), index.end(), std::int64_t{lane}, lane_less);
-  const auto last = std::lower_bound(first, index.end(), std::int64_t{lane} + 1, lane_less);
+  const auto first = std::lower_bound(index.begin(), index.end(), lane,
+                                      [](const Perception::LaneSlot& s, LaneIndex l) { return s.lane < l; });
+  const auto last = std::upper_bound(first, index.end(), lane,
+                                     [](LaneIndex l, const Perception::LaneSlot& s) { return l < s.lane; });
   const double x = ego.position_m;
   const auto ahead = std::upper_bound(first, last, x,
                                       [](double v, const Perception::LaneSlot& s) { return v < s.position_m; });
@@ -88,42 +89,49 @@ void lane_neighbours(const VehicleState& ego, LaneIndex lane, const Perception& 
 }  // namespace
 
 const std::vector<Perception::LaneSlot>* Perception::lane_index() const {
-  if (!index_fresh_) {
-    const std::size_t n = size();
-    const auto items = Base::begin();
-    index_usable_ = true;
-    auto refresh = [&](LaneSlot& s) {
-      const VehicleState& v = items[static_cast<std::ptrdiff_t>(s.item)].second.state;
-      if (!std::isfinite(v.position_m)) index_usable_ = false;
-      s.position_m = v.position_m;
-      s.lane = !s.second ? std::int64_t{v.lane} : v.target_lane != v.lane ? std::int64_t{v.target_lane} : kNoLane;
-    };
-    if (index_.size() != 2 * n) {
-      index_.clear();
-      for (std::size_t i = 0; i < n; ++i) {
-        for (const bool second : {false, true}) {
-          LaneSlot s;
-          s.item = static_cast<std::uint32_t>(i);
-          s.second = second;
-          refresh(s);
-          index_.push_back(s);
-        }
-      }
-      if (index_usable_) std::sort(index_.begin(), index_.end(), slot_less);
-    } else {
-      for (auto& s : index_) refresh(s);
-      // Insertion sort: the previous order, with positions that moved a little, is nearly sorted.
-      if (index_usable_) {
-        for (std::size_t i = 1; i < index_.size(); ++i) {
-          const LaneSlot s = index_[i];
-          std::size_t j = i;
-          for (; j > 0 && slot_less(s, index_[j - 1]); --j) index_[j] = index_[j - 1];
-          index_[j] = s;
-        }
-      }
-    }
-    index_fresh_ = true;
+  if (index_fresh_) return index_usable_ ? &index_ : nullptr;
+  const std::size_t n = size();
+  const auto items = Base::begin();
+  index_usable_ = true;
+  std::size_t moving = 0;
+  for (auto it = items; it != Base::end(); ++it) {
+    const VehicleState& v = it->second.state;
+    if (!std::isfinite(v.position_m)) index_usable_ = false;
+    if (v.target_lane != v.lane) ++moving;
   }
+  // The same slots as before (each vehicle once, the movers twice, none stopped moving): refresh them in their
+  // previous order and re-sort it, which positions rarely change (insertion sort: O(n) when nothing overtook).
+  bool same_slots = index_.size() == n + moving;
+  if (same_slots) {
+    for (auto& s : index_) {
+      const VehicleState& v = items[static_cast<std::ptrdiff_t>(s.item)].second.state;
+      if (s.second && v.target_lane == v.lane) {
+        same_slots = false;
+        break;
+      }
+      s.lane = s.second ? v.target_lane : v.lane;
+      s.position_m = v.position_m;
+    }
+  }
+  if (!same_slots) {
+    index_.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      const VehicleState& v = items[static_cast<std::ptrdiff_t>(i)].second.state;
+      index_.push_back(LaneSlot{v.lane, v.position_m, static_cast<std::uint32_t>(i), false});
+      if (v.target_lane != v.lane) index_.push_back(LaneSlot{v.target_lane, v.position_m, static_cast<std::uint32_t>(i), true});
+    }
+  }
+  if (index_usable_ && !same_slots) {
+    std::sort(index_.begin(), index_.end(), slot_less);
+  } else if (index_usable_) {
+    for (std::size_t i = 1; i < index_.size(); ++i) {
+      const LaneSlot s = index_[i];
+      std::size_t j = i;
+      for (; j > 0 && slot_less(s, index_[j - 1]); --j) index_[j] = index_[j - 1];
+      index_[j] = s;
+    }
+  }
+  index_fresh_ = true;
   return index_usable_ ? &index_ : nullptr;
 }
 

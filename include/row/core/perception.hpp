@@ -34,12 +34,11 @@ class Perception : public VehicleMap<Perceived> {
  public:
   /// One entry of the lane index: the vehicle at `item` (its rank in id order) in `lane` at `position_m`.
   struct LaneSlot {
-    std::int64_t lane = 0;  ///< a LaneIndex, or kNoLane for the second slot of a vehicle not changing lanes
+    LaneIndex lane = 0;
     double position_m = 0.0;
     std::uint32_t item = 0;
-    bool second = false;  ///< the slot of the target lane (during a move) rather than of the lane
+    bool second = false;  ///< the slot of the target lane during a move, rather than of the lane
   };
-  static constexpr std::int64_t kNoLane = std::int64_t{1} << 40;
 
   iterator begin() noexcept { return changed(), Base::begin(); }
   iterator end() noexcept { return changed(), Base::end(); }
@@ -54,7 +53,7 @@ class Perception : public VehicleMap<Perceived> {
     Base::clear();
   }
 
-  /// @return the lane index, sorted by (lane, position, item), two slots per vehicle; or null when a position is
+  /// @return the lane index, sorted by (lane, position, item): a slot per vehicle, a second during a move; or null when a position is
   /// not finite (then no order by position exists and find_neighbours walks the map). Allocates when rebuilt.
   const std::vector<LaneSlot>* lane_index() const;
 
