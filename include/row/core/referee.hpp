@@ -4,7 +4,7 @@
 /// right-of-way violations, and names who broke the right-of-way first (principle 3: in a conflict the nonowner is
 /// responsible; of two violators, the first).
 ///
-/// Violations it knows (docs/referee.md):
+/// Violations it knows (docs/fleet.md, "The referee"):
 /// - entered_forbidden_area: a lateral move started with d(ego, f2) < F(f2, ego) (Eq 6) or d(ego, l2) < F(l2, ego)
 ///   (Eq 5) in the target lane, or the mover is inside F(f2, ego) later in its move without f2 having closed in;
 /// - entered_negotiable_area: a lateral move started with F(f2,ego) <= d(ego, f2) < F+N (Eq 7) without f2's consent
