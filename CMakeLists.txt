@@ -24,6 +24,7 @@ include(fuzz)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
+add_subdirectory(src/io)
 add_subdirectory(src/core)
 add_subdirectory(src/sim)
 add_subdirectory(src/transport)

@@ -26,6 +26,16 @@ constexpr int exit_ok = 0;
 constexpr int exit_failed = 1;    // the plot could not be drawn
 constexpr int exit_bad_file = 2;  // unreadable or not a trace
 
+/// @return the text `read` made of the trace at `path` (streamed), or std::nullopt after telling the user why not.
+std::optional<std::string> text_of(const char* command, const std::string& path,
+                                   std::variant<std::string, trace::TraceError> read) {
+  if (auto* error = std::get_if<trace::TraceError>(&read)) {
+    std::cerr << "row trace " << command << ": " << path << ": " << trace::to_string(*error) << '\n';
+    return std::nullopt;
+  }
+  return std::get<std::string>(std::move(read));
+}
+
 /// @return the trace at `path`, or std::nullopt after telling the user why not.
 std::optional<trace::Trace> load(const char* command, const std::string& path) {
   auto read = trace::read_trace(path);
@@ -95,7 +105,7 @@ int plot(const std::string& file, std::string out) {
   }
   std::error_code ec;
   fs::remove(out, ec);
-  if (auto why = run_to_completion("gnuplot", {"gnuplot", script}, gnuplot_bound)) {
+  if (auto why = run_gnuplot(script, dir.path() + "/gnuplot.log", gnuplot_bound)) {
     std::cerr << "row trace plot: " << *why << '\n';
     return exit_failed;
   }
@@ -120,12 +130,16 @@ void add_trace(CLI::App& app, Context& context) {
       cmd->add_subcommand("summary", "Header, vehicles, counts per topic, each lane change, events, digest");
   summary->add_option("FILE", *file, "a trace file")->required();
   summary->callback([file, &context] {
-    const auto t = load("summary", *file);
-    if (!t) {
+    // An incomplete trace (a fleet killed mid-run) is summarised as far as it goes, and still refused: its reason
+    // on stderr, exit 2.
+    const auto s = trace::summarize_file(*file);
+    std::cout << s.text;
+    if (s.error) {
+      std::cout.flush();
+      std::cerr << "row trace summary: " << *file << ": " << trace::to_string(*s.error) << '\n';
       context.exit_code = exit_bad_file;
       return;
     }
-    std::cout << trace::summary_text(*t);
     context.exit_code = exit_ok;
   });
 
@@ -133,12 +147,12 @@ void add_trace(CLI::App& app, Context& context) {
       cmd->add_subcommand("blame", "Collisions and violations in time order: who broke the right-of-way first");
   blame->add_option("FILE", *file, "a trace file")->required();
   blame->callback([file, &context] {
-    const auto t = load("blame", *file);
-    if (!t) {
+    const auto text = text_of("blame", *file, trace::blame_text_of_file(*file));
+    if (!text) {
       context.exit_code = exit_bad_file;
       return;
     }
-    std::cout << trace::blame_text(*t);
+    std::cout << *text;
     context.exit_code = exit_ok;
   });
 

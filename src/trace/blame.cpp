@@ -70,4 +70,23 @@ std::string blame_text(const Trace& trace) {
   return o.str();
 }
 
+namespace {
+
+/// Keeps the header and the events only: blame needs no entry.
+class EventsSink final : public TraceSink {
+ public:
+  void on_header(const TraceHeader& header) override { trace.header = header; }
+  void on_entry(const TraceEntry&) override {}
+  void on_events(const std::vector<TraceEvent>& events) override { trace.events = events; }
+  Trace trace;
+};
+
+}  // namespace
+
+std::variant<std::string, TraceError> blame_text_of_file(const std::string& path) {
+  EventsSink sink;
+  if (auto error = stream_trace_file(path, sink)) return *error;
+  return blame_text(sink.trace);
+}
+
 }  // namespace row::trace

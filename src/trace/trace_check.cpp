@@ -1,7 +1,9 @@
 // The checks a trace's values pass before they are written and after they are read.
 #include <cmath>
+#include <cstdio>
 #include <set>
 
+#include "row/transport/validation.hpp"
 #include "trace_codec.hpp"
 
 namespace row::trace::codec {
@@ -55,6 +57,20 @@ std::optional<std::string> number_problem(const char* what, double x) {
   if (std::isfinite(x)) return std::nullopt;
   return std::string(what) + " is not finite";
 }
+/// The seam's physical bounds (row::transport::ValidationLimits): a trace holds no value the seam would refuse.
+const transport::ValidationLimits physical{};
+
+std::string number_text(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+/// A finite number within [lo, hi].
+std::optional<std::string> range_problem(const char* what, double x, double lo, double hi) {
+  if (auto p = number_problem(what, x)) return p;
+  if (x >= lo && x <= hi) return std::nullopt;
+  return std::string(what) + " " + number_text(x) + " is outside " + number_text(lo) + " .. " + number_text(hi);
+}
 std::optional<std::string> time_problem(const char* what, Time t) {
   if (t.count() >= 0) return std::nullopt;
   return std::string(what) + " " + std::to_string(t.count()) + " ns is before the run's epoch";
@@ -75,11 +91,13 @@ std::optional<std::string> first(std::initializer_list<std::optional<std::string
 
 std::optional<std::string> problem_of(const VehicleState& v) {
   return first({id_problem("vehicle_state", v.id), time_problem("vehicle_state stamp", v.stamp),
-                number_problem("vehicle_state position_m", v.position_m), lane_problem("vehicle_state lane", v.lane),
-                lane_problem("vehicle_state target_lane", v.target_lane),
-                number_problem("vehicle_state speed_mps", v.speed_mps),
-                number_problem("vehicle_state accel_mps2", v.accel_mps2),
-                number_problem("vehicle_state lateral_progress", v.lateral_progress)});
+                range_problem("vehicle_state position_m", v.position_m, -physical.max_abs_position_m,
+                              physical.max_abs_position_m),
+                lane_problem("vehicle_state lane", v.lane), lane_problem("vehicle_state target_lane", v.target_lane),
+                range_problem("vehicle_state speed_mps", v.speed_mps, 0.0, physical.max_speed_mps),
+                range_problem("vehicle_state accel_mps2", v.accel_mps2, -physical.max_abs_accel_mps2,
+                              physical.max_abs_accel_mps2),
+                range_problem("vehicle_state lateral_progress", v.lateral_progress, 0.0, 1.0)});
 }
 std::optional<std::string> problem_of(const MergeIntent& i) {
   return first({id_problem("merge_intent vehicle", i.vehicle), lane_problem("merge_intent from_lane", i.from_lane),
@@ -89,7 +107,7 @@ std::optional<std::string> problem_of(const MergeIntent& i) {
 std::optional<std::string> problem_of(const MergeRequest& r) {
   return first({id_problem("merge_request from", r.from), id_problem("merge_request to", r.to),
                 lane_problem("merge_request target_lane", r.target_lane),
-                time_problem("merge_request sent_at", r.sent_at), number_problem("merge_request gap_m", r.gap_m)});
+                time_problem("merge_request sent_at", r.sent_at), range_problem("merge_request gap_m", r.gap_m, -physical.max_abs_gap_m, physical.max_abs_gap_m)});
 }
 std::optional<std::string> problem_of(const MergeResponse& r) {
   return first({id_problem("merge_response from", r.from), id_problem("merge_response to", r.to),
@@ -153,6 +171,44 @@ std::optional<std::string> check(const TraceEvent& e) {
     if (auto p = id_problem("event other", e.other)) return p;
   }
   if (auto p = text_problem("event detail", e.detail, max_detail_length)) return p;
+  return std::nullopt;
+}
+
+RunCheck::RunCheck(const TraceHeader& header) {
+  for (const TraceVehicle& v : header.vehicles) vehicles_.insert(v.id);
+}
+
+std::optional<std::string> RunCheck::unknown(const char* what, const VehicleId& id) const {
+  if (vehicles_.count(id)) return std::nullopt;
+  return std::string(what) + " '" + shown(id) + "' is not a vehicle of the header";
+}
+
+std::optional<std::string> RunCheck::admit(const TraceEntry& entry) {
+  const auto& [step, message] = entry;
+  if (any_entry_ && step < last_step_) {
+    return "step " + std::to_string(step) + " after step " + std::to_string(last_step_) + ": steps never go back";
+  }
+  std::optional<std::string> problem;
+  if (const auto* v = std::get_if<VehicleState>(&message)) problem = unknown("vehicle_state id", v->id);
+  if (const auto* i = std::get_if<MergeIntent>(&message)) problem = unknown("merge_intent vehicle", i->vehicle);
+  if (const auto* r = std::get_if<MergeRequest>(&message)) {
+    problem = first({unknown("merge_request from", r->from), unknown("merge_request to", r->to)});
+  }
+  if (const auto* r = std::get_if<MergeResponse>(&message)) {
+    problem = first({unknown("merge_response from", r->from), unknown("merge_response to", r->to)});
+  }
+  if (const auto* st = std::get_if<MergeStatus>(&message)) problem = unknown("merge_status vehicle", st->vehicle);
+  if (problem) return problem;
+  last_step_ = step;
+  any_entry_ = true;
+  return std::nullopt;
+}
+
+std::optional<std::string> RunCheck::check(const TraceEvent& event) const {
+  if (!event.vehicle.empty()) {
+    if (auto p = unknown("event vehicle", event.vehicle)) return p;
+  }
+  if (!event.other.empty()) return unknown("event other", event.other);
   return std::nullopt;
 }
 

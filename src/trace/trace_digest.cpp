@@ -7,7 +7,6 @@
 namespace row::trace {
 namespace {
 
-constexpr std::uint64_t fnv_offset_basis = 0xcbf29ce484222325ull;
 constexpr std::uint64_t fnv_prime = 0x100000001b3ull;
 
 std::uint64_t fnv1a(std::uint64_t h, const std::string& bytes) noexcept {
@@ -20,13 +19,16 @@ std::uint64_t fnv1a(std::uint64_t h, const std::string& bytes) noexcept {
 
 }  // namespace
 
+void TraceDigester::add(const TraceEntry& entry) {
+  const auto& [step, message] = entry;
+  if (!is_recorded(topic_of(message))) return;
+  hash_ = fnv1a(hash_, codec::delimited(codec::entry_record(step, message)));
+}
+
 std::uint64_t trace_digest(const Trace& trace) {
-  std::uint64_t h = fnv_offset_basis;
-  for (const auto& [step, message] : trace.entries) {
-    if (!is_recorded(topic_of(message))) continue;
-    h = fnv1a(h, codec::delimited(codec::entry_record(step, message)));
-  }
-  return h;
+  TraceDigester digester;
+  for (const auto& entry : trace.entries) digester.add(entry);
+  return digester.value();
 }
 
 std::string digest_hex(std::uint64_t digest) {

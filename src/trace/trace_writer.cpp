@@ -25,6 +25,8 @@ std::string to_string(const TraceError& e) { return "byte " + std::to_string(e.o
 
 TraceWriter::TraceWriter(std::string path, std::unique_ptr<std::ofstream> out)
     : path_(std::move(path)), out_(std::move(out)) {}
+TraceWriter::TraceWriter(TraceWriter&&) noexcept = default;
+TraceWriter& TraceWriter::operator=(TraceWriter&&) noexcept = default;
 
 std::variant<TraceWriter, std::string> TraceWriter::open(const std::string& path) {
   auto out = std::make_unique<std::ofstream>(path, std::ios::binary | std::ios::trunc);
@@ -32,9 +34,21 @@ std::variant<TraceWriter, std::string> TraceWriter::open(const std::string& path
   return TraceWriter(path, std::move(out));
 }
 
+TraceWriter::~TraceWriter() { close(); }
+
 std::optional<std::string> TraceWriter::put(const std::string& record) {
   if (!out_) return std::string("the writer was moved from");
-  out_->write(record.data(), static_cast<std::streamsize>(record.size()));
+  pending_ += record;
+  return std::nullopt;
+}
+
+std::optional<std::string> TraceWriter::flush() {
+  if (!out_) return std::string("the writer was moved from");
+  if (phase_ == Phase::closed) return std::nullopt;
+  // One write of whole records (the stream's buffer is empty after each flush, so nothing is cut mid-record).
+  out_->write(pending_.data(), static_cast<std::streamsize>(pending_.size()));
+  pending_.clear();
+  out_->flush();
   if (!*out_) return "cannot write " + path_ + ": " + std::strerror(errno);
   return std::nullopt;
 }
@@ -43,8 +57,9 @@ std::optional<std::string> TraceWriter::write_header(const TraceHeader& header) 
   if (phase_ != Phase::header) return std::string("the header is written already");
   if (auto problem = codec::check(header)) return "header: " + *problem;
   if (auto error = put(codec::delimited(codec::header_record(header)))) return error;
+  run_ = std::make_unique<codec::RunCheck>(header);
   phase_ = Phase::entries;
-  return std::nullopt;
+  return flush();
 }
 
 std::optional<std::string> TraceWriter::write(std::int64_t step, const Message& message) {
@@ -52,6 +67,7 @@ std::optional<std::string> TraceWriter::write(std::int64_t step, const Message& 
   if (phase_ == Phase::header) return std::string("an entry before the header");
   if (phase_ != Phase::entries) return std::string("an entry after the footer");
   if (auto problem = codec::check(step, message)) return "entry " + std::to_string(entries_) + ": " + *problem;
+  if (auto problem = run_->admit({step, message})) return "entry " + std::to_string(entries_) + ": " + *problem;
   if (auto error = put(codec::delimited(codec::entry_record(step, message)))) return error;
   ++entries_;
   return std::nullopt;
@@ -61,17 +77,21 @@ std::optional<std::string> TraceWriter::write_events(const std::vector<TraceEven
   if (phase_ == Phase::header) return std::string("a footer before the header");
   if (phase_ != Phase::entries) return std::string("the footer is written already");
   for (std::size_t i = 0; i < events.size(); ++i) {
-    if (auto problem = codec::check(events[i])) return "event " + std::to_string(i) + ": " + *problem;
+    auto problem = codec::check(events[i]);
+    if (!problem) problem = run_->check(events[i]);
+    if (problem) return "event " + std::to_string(i) + ": " + *problem;
   }
   if (auto error = put(codec::delimited(codec::footer_record(events)))) return error;
   phase_ = Phase::footer_written;
-  return std::nullopt;
+  return flush();
 }
 
 std::optional<std::string> TraceWriter::close() {
   if (phase_ == Phase::closed || !out_) return std::nullopt;
+  auto flushed = flush();
   phase_ = Phase::closed;
   out_->close();
+  if (flushed) return flushed;
   if (!*out_) return "cannot finish " + path_ + ": " + std::strerror(errno);
   return std::nullopt;
 }
@@ -80,22 +100,21 @@ std::variant<std::string, TraceError> serialize_trace(const Trace& trace) {
   std::string out;
   if (auto problem = codec::check(trace.header)) return TraceError{0, "header: " + *problem};
   out += codec::delimited(codec::header_record(trace.header));
+  codec::RunCheck run(trace.header);
   for (std::size_t i = 0; i < trace.entries.size(); ++i) {
     const auto& [step, message] = trace.entries[i];
     if (!is_recorded(topic_of(message))) continue;
-    if (auto problem = codec::check(step, message)) {
-      return TraceError{out.size(), "entry " + std::to_string(i) + ": " + *problem};
-    }
+    auto problem = codec::check(step, message);
+    if (!problem) problem = run.admit(trace.entries[i]);
+    if (problem) return TraceError{out.size(), "entry " + std::to_string(i) + ": " + *problem};
     out += codec::delimited(codec::entry_record(step, message));
   }
-  if (!trace.events.empty()) {
-    for (std::size_t i = 0; i < trace.events.size(); ++i) {
-      if (auto problem = codec::check(trace.events[i])) {
-        return TraceError{out.size(), "event " + std::to_string(i) + ": " + *problem};
-      }
-    }
-    out += codec::delimited(codec::footer_record(trace.events));
+  for (std::size_t i = 0; i < trace.events.size(); ++i) {
+    auto problem = codec::check(trace.events[i]);
+    if (!problem) problem = run.check(trace.events[i]);
+    if (problem) return TraceError{out.size(), "event " + std::to_string(i) + ": " + *problem};
   }
+  out += codec::delimited(codec::footer_record(trace.events));
   return out;
 }
 

@@ -24,7 +24,7 @@ endfunction()
 
 add_library(row_transport STATIC backend_factory.cpp inproc.cpp transport.cpp)
 add_library(row::transport ALIAS row_transport)
-target_link_libraries(row_transport PUBLIC row::transport_base)
+target_link_libraries(row_transport PUBLIC row::transport_base PRIVATE row::io)
 target_include_directories(row_transport PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 row_set_warnings(row_transport)
 

@@ -1,10 +1,12 @@
 #include "row/transport/backend_factory.hpp"
 
 #include <filesystem>
-#include <fstream>
 #include <optional>
 #include <string>
 #include <utility>
+#include <variant>
+
+#include "row/io/input_file.hpp"
 
 #include "row/transport/validation.hpp"
 
@@ -38,8 +40,14 @@ std::variant<BackendConfig, Error> checked(std::string_view vendor, const Backen
     if (path->empty()) return Error{Status::invalid_argument, std::string{"security: no "} + name + " file"};
     std::error_code ec;
     const auto absolute = std::filesystem::absolute(*path, ec);
-    if (ec || !std::ifstream{absolute}.good()) {
+    if (ec) {
       return Error{Status::invalid_argument, std::string{"security: cannot read the "} + name + " file '" + *path + "'"};
+    }
+    // The vendor's security plugins open the file themselves: refuse a FIFO, a device or a huge file first.
+    auto checked = io::open_input(absolute.string(), io::max_security_file_bytes);
+    if (auto* e = std::get_if<io::InputError>(&checked)) {
+      return Error{Status::invalid_argument,
+                   std::string{"security: cannot read the "} + name + " file '" + *path + "': " + e->reason};
     }
     *path = absolute.string();
   }

@@ -55,6 +55,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (row::trace::is_recorded(topic_of(message))) {
     row::trace::Trace trace;
     trace.header.scenario = "fuzz";
+    // A trace names every vehicle its records mention in its header (the reader refuses others).
+    std::vector<row::VehicleId> ids{sender_of(message)};
+    if (const auto* r = std::get_if<row::MergeRequest>(&message)) ids.push_back(r->to);
+    if (const auto* r = std::get_if<row::MergeResponse>(&message)) ids.push_back(r->to);
+    for (const auto& id : ids) {
+      if (!id.empty() && (trace.header.vehicles.empty() || trace.header.vehicles.front().id != id)) {
+        row::trace::TraceVehicle v;
+        v.id = id;
+        trace.header.vehicles.push_back(v);
+      }
+    }
     trace.entries.emplace_back(0, message);
     const auto bytes = row::trace::serialize_trace(trace);
     if (const auto* error = std::get_if<row::trace::TraceError>(&bytes)) {

@@ -1,13 +1,22 @@
 // row::trace: every message through a file and back, the digest, hostile bytes, summary, blame and the plot.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <random>
 #include <set>
 #include <sstream>
+#include <thread>
 
+#include "row/io/input_file.hpp"
 #include "row/sim/merge_trial.hpp"
 #include "row/trace.pb.h"
 #include "row/trace/plot.hpp"
@@ -140,6 +149,13 @@ std::string delimited(const pb::TraceRecord& r) {
   return out + body;
 }
 
+/// The record of an empty footer: the end record of a trace without events.
+std::string footer_bytes() {
+  pb::TraceRecord footer;
+  footer.mutable_footer();
+  return delimited(footer);
+}
+
 void expect_same(const TraceHeader& a, const TraceHeader& b) {
   EXPECT_EQ(a.schema_version, b.schema_version);
   EXPECT_EQ(a.scenario, b.scenario);
@@ -208,7 +224,7 @@ TEST(TraceRoundTrip, EveryTypeAppearsInTheSmallTrace) {
   for (int n : seen) EXPECT_GT(n, 0);
 }
 
-TEST(TraceRoundTrip, WithoutFooterAndWithInitialStep) {
+TEST(TraceRoundTrip, WithoutEventsAndWithInitialStep) {
   Trace t = small_trace();
   t.events.clear();
   t.entries.insert(t.entries.begin(), TraceEntry{-1, state("ego", 0, 100.0, 1, 1, 0.0)});
@@ -227,10 +243,54 @@ TEST(TraceWriter, SkipsTicksAndReports) {
   EXPECT_EQ(w.write(0, ClockTick{3, 300ms, 12}), std::nullopt);
   EXPECT_EQ(w.write(0, StepReport{"ego", 3, 2}), std::nullopt);
   EXPECT_EQ(w.entries_written(), 0u);
+  EXPECT_EQ(w.write_events({}), std::nullopt);
   EXPECT_EQ(w.close(), std::nullopt);
   auto read = read_trace(path);
   ASSERT_TRUE(std::holds_alternative<Trace>(read));
   EXPECT_TRUE(std::get<Trace>(read).entries.empty());
+  std::filesystem::remove(path);
+}
+
+// Issue 19: what a writer has flushed is a readable trace while the writer is still open (a fleet killed after the
+// flush leaves just that), and records written after the last flush are not on disk yet, so none is cut in half.
+TEST(TraceWriter, AFlushedPrefixReadsWhileTheWriterIsOpen) {
+  const std::string path = temp_path("flushed.trace");
+  const Trace original = small_trace();
+  auto opened = TraceWriter::open(path);
+  ASSERT_TRUE(std::holds_alternative<TraceWriter>(opened));
+  auto& w = std::get<TraceWriter>(opened);
+  ASSERT_EQ(w.write_header(original.header), std::nullopt);
+  // Without its end record the file is incomplete: refused by the strict reader, summarised as far as it goes.
+  const auto header_only = summarize_file(path);
+  ASSERT_TRUE(header_only.error.has_value());
+  EXPECT_TRUE(header_only.error->incomplete) << to_string(*header_only.error);
+  EXPECT_NE(header_only.text.find("steps: 0"), std::string::npos) << header_only.text;
+  std::size_t flushed = 0;
+  for (std::size_t i = 0; i < original.entries.size(); ++i) {
+    ASSERT_EQ(w.write(original.entries[i].first, original.entries[i].second), std::nullopt);
+    if (i == 9) {
+      ASSERT_EQ(w.flush(), std::nullopt);
+      flushed = i + 1;
+    }
+  }
+  struct Count final : TraceSink {
+    void on_header(const TraceHeader&) override {}
+    void on_entry(const TraceEntry&) override { ++entries; }
+    void on_events(const std::vector<TraceEvent>&) override { ++footers; }
+    std::size_t entries = 0;
+    std::size_t footers = 0;
+  } prefix;
+  const auto cut = stream_trace_file(path, prefix);
+  ASSERT_TRUE(cut.has_value());
+  EXPECT_TRUE(cut->incomplete) << to_string(*cut);
+  EXPECT_EQ(prefix.entries, flushed);
+  EXPECT_EQ(prefix.footers, 0U);
+  EXPECT_FALSE(std::holds_alternative<Trace>(read_trace(path)));  // the strict reader refuses it
+  ASSERT_EQ(w.write_events(original.events), std::nullopt);
+  ASSERT_EQ(w.close(), std::nullopt);
+  auto whole = read_trace(path);
+  ASSERT_TRUE(std::holds_alternative<Trace>(whole));
+  EXPECT_EQ(std::get<Trace>(whole).entries.size(), original.entries.size());
   std::filesystem::remove(path);
 }
 
@@ -255,7 +315,15 @@ TEST(TraceWriter, RefusesWhatTheReaderWouldRefuse) {
   MergeResponse r = response(1, Decision::consent, RejectReason::none, 1s);
   r.reason = static_cast<RejectReason>(9);
   EXPECT_NE(w.write(0, r), std::nullopt);
+  EXPECT_NE(w.write(0, state("ghost", 0, 0.0, 1, 1, 0.0)), std::nullopt);  // not a vehicle of the header
+  VehicleState reversing = state("ego", 0, 0.0, 1, 1, 0.0);
+  reversing.speed_mps = -1e300;
+  EXPECT_NE(w.write(0, reversing), std::nullopt);
+  ASSERT_EQ(w.write(3, state("ego", 3, 0.0, 1, 1, 0.0)), std::nullopt);
+  EXPECT_NE(w.write(2, state("t1", 2, 0.0, 2, 2, 0.0)), std::nullopt);  // a step back
+  EXPECT_EQ(w.write(3, state("t1", 3, 0.0, 2, 2, 0.0)), std::nullopt);  // the same step again: its next message
   EXPECT_NE(w.write_events({TraceEvent{1s, "", "ego", "", ""}}), std::nullopt);
+  EXPECT_NE(w.write_events({TraceEvent{1s, "collision", "ego", "ghost", ""}}), std::nullopt);
   ASSERT_EQ(w.write_events({}), std::nullopt);
   EXPECT_NE(w.write_events({}), std::nullopt);
   EXPECT_NE(w.write(1, state("ego", 1, 0.0, 1, 1, 0.0)), std::nullopt);  // after the footer
@@ -346,35 +414,49 @@ TEST(TraceParse, EmptyInput) {
   });
 }
 
-TEST(TraceParse, EveryTruncationIsAnErrorOrAShorterTrace) {
-  const Trace t = small_trace();
-  const std::string bytes = bytes_of(t);
-  std::size_t errors = 0;
+TEST(TraceParse, EveryTruncationIsAnError) {
+  // The footer is the end record: a trace cut anywhere, at a record boundary too, is refused.
+  const std::string bytes = bytes_of(small_trace());
   for (std::size_t n = 0; n < bytes.size(); ++n) {
     auto r = parse_trace(std::string_view(bytes).substr(0, n));
-    if (auto* e = std::get_if<TraceError>(&r)) {
-      EXPECT_LE(e->offset, n);
-      ++errors;
-    } else {
-      EXPECT_LE(std::get<Trace>(r).entries.size(), t.entries.size());
-      EXPECT_TRUE(std::get<Trace>(r).events.empty());  // the footer is last: a cut never keeps it
-    }
+    ASSERT_TRUE(std::holds_alternative<TraceError>(r)) << "cut at " << n;
+    EXPECT_LE(std::get<TraceError>(r).offset, n);
   }
-  EXPECT_GT(errors, bytes.size() * 9 / 10);
+  EXPECT_TRUE(std::holds_alternative<Trace>(parse_trace(bytes)));
+}
+
+TEST(TraceParse, CutAtARecordBoundaryIsIncomplete) {
+  Trace t{header(), {{-1, state("ego", 0, 1.0, 1, 1, 0.0)}, {4, state("ego", 4, 2.0, 1, 1, 0.0)}}, {}};
+  pb::TraceRecord footer;
+  footer.mutable_footer();
+  const std::string bytes = bytes_of(t);
+  const std::string cut = bytes.substr(0, bytes.size() - delimited(footer).size());
+  expect_error(cut, [&](const TraceError& e) {
+    EXPECT_EQ(e.offset, cut.size());
+    EXPECT_EQ(e.message, "trace ends after step 4 without its end record (footer): incomplete");
+    EXPECT_TRUE(e.incomplete);
+  });
+  const std::string header_only = bytes_of(Trace{header(), {}, {}});
+  expect_error(header_only.substr(0, header_only.size() - delimited(footer).size()), [](const TraceError& e) {
+    EXPECT_EQ(e.message, "trace ends after its header without its end record (footer): incomplete");
+    EXPECT_TRUE(e.incomplete);
+  });
 }
 
 TEST(TraceParse, CutInsideARecordNamesItsOffset) {
-  const std::string header_only = bytes_of(Trace{header(), {}, {}});
+  pb::TraceRecord footer;
+  footer.mutable_footer();
   Trace t{header(), {{0, state("ego", 0, 1.0, 1, 1, 0.0)}}, {}};
   const std::string bytes = bytes_of(t);
   expect_error(std::string_view(bytes).substr(0, bytes.size() - 1), [&](const TraceError& e) {
-    EXPECT_EQ(e.offset, header_only.size());
+    EXPECT_EQ(e.offset, bytes.size() - delimited(footer).size());  // the footer's record is the one cut
     EXPECT_NE(e.message.find("truncated"), std::string::npos);
   });
 }
 
 TEST(TraceParse, OversizedAndMalformedLengthPrefixes) {
-  const std::string head = bytes_of(Trace{header(), {}, {}});
+  const std::string full = bytes_of(Trace{header(), {}, {}});
+  const std::string head = full.substr(0, full.size() - footer_bytes().size());  // the header record alone
   expect_error(head + "\xff\xff\xff\xff\x0f", [&](const TraceError& e) {
     EXPECT_EQ(e.offset, head.size());
     EXPECT_NE(e.message.find("exceeds"), std::string::npos);
@@ -412,11 +494,16 @@ pb::TraceRecord header_record(std::uint32_t schema) {
   p.set_comfort_brake_mps2(d.comfort_brake_mps2);
   p.set_search_horizon_m(d.search_horizon_m);
   p.set_drop_back_speed_delta_mps(d.drop_back_speed_delta_mps);
+  for (const char* id : {"ego", "t1"}) {
+    auto& v = *h.add_vehicles();
+    v.set_id(id);
+    v.set_role(std::string(id) == "ego" ? "merging" : "driving");
+  }
   return r;
 }
 
 TEST(TraceParse, HandMadeHeaderIsAccepted) {
-  EXPECT_TRUE(std::holds_alternative<Trace>(parse_trace(delimited(header_record(1)))));
+  EXPECT_TRUE(std::holds_alternative<Trace>(parse_trace(delimited(header_record(1)) + footer_bytes())));
 }
 
 TEST(TraceParse, WrongSchemaVersion) {
@@ -543,6 +630,131 @@ TEST(TraceParse, MutatedTracesNeverCrash) {
   SUCCEED() << read << " mutated traces still parsed";
 }
 
+// Each refusal names its record and says why in one line (docs/trace.md, "What the reader refuses").
+TEST(TraceParse, RefusesWhatNoRunSays) {
+  const std::string head = delimited(header_record(1));
+  auto state_at = [](std::int64_t step, const char* id, auto fill) {
+    pb::TraceRecord r;
+    r.mutable_entry()->set_step(step);
+    auto& v = *r.mutable_entry()->mutable_vehicle_state();
+    v.set_id(id);
+    fill(v);
+    return delimited(r);
+  };
+  const auto plain = [](pb::VehicleState&) {};
+  pb::TraceRecord ghost_event;
+  auto& e = *ghost_event.mutable_footer()->add_events();
+  e.set_kind("collision");
+  e.set_vehicle("ego");
+  e.set_other("ghost");
+  pb::TraceRecord ghost_answer;
+  ghost_answer.mutable_entry()->set_step(1);
+  ghost_answer.mutable_entry()->mutable_merge_response()->set_from("ghost");
+  ghost_answer.mutable_entry()->mutable_merge_response()->set_to("ego");
+  struct Case {
+    const char* name;
+    std::string bytes;
+    std::size_t offset;
+    const char* message;
+  };
+  const std::string ok = state_at(5, "ego", plain);
+  const std::vector<Case> cases = {
+      {"unknown vehicle", head + state_at(0, "ghost", plain), head.size(),
+       "record 1: entry: vehicle_state id 'ghost' is not a vehicle of the header"},
+      {"answer from an unknown vehicle", head + delimited(ghost_answer), head.size(),
+       "record 1: entry: merge_response from 'ghost' is not a vehicle of the header"},
+      {"event about an unknown vehicle", head + delimited(ghost_event), head.size(),
+       "record 1: footer: event 0: event other 'ghost' is not a vehicle of the header"},
+      {"speed -1e300", head + state_at(0, "ego", [](pb::VehicleState& v) { v.set_speed_mps(-1e300); }), head.size(),
+       "record 1: entry: vehicle_state speed_mps -1e+300 is outside 0 .. 60"},
+      {"position 1e300", head + state_at(0, "ego", [](pb::VehicleState& v) { v.set_position_m(1e300); }),
+       head.size(), "record 1: entry: vehicle_state position_m 1e+300 is outside -1e+07 .. 1e+07"},
+      {"lateral progress 2", head + state_at(0, "ego", [](pb::VehicleState& v) { v.set_lateral_progress(2); }),
+       head.size(), "record 1: entry: vehicle_state lateral_progress 2 is outside 0 .. 1"},
+      {"step backwards", head + ok + state_at(4, "t1", plain), head.size() + ok.size(),
+       "record 2: entry: step 4 after step 5: steps never go back"},
+      {"step repeated after a later one", head + ok + state_at(6, "t1", plain) + state_at(5, "t1", plain),
+       head.size() + ok.size() + state_at(6, "t1", plain).size(),
+       "record 3: entry: step 5 after step 6: steps never go back"},
+      {"cut at a record boundary", head + ok, head.size() + ok.size(),
+       "trace ends after step 5 without its end record (footer): incomplete"},
+  };
+  for (const auto& c : cases) {
+    expect_error(c.bytes, [&](const TraceError& error) {
+      EXPECT_EQ(error.offset, c.offset) << c.name;
+      EXPECT_EQ(error.message, c.message) << c.name;
+      EXPECT_EQ(error.message.find('\n'), std::string::npos) << c.name;
+    });
+  }
+  // The same step again, straight after itself, is the next message of that step: accepted.
+  EXPECT_TRUE(std::holds_alternative<Trace>(parse_trace(head + ok + state_at(5, "t1", plain) + footer_bytes())));
+}
+
+// A file that is not a regular file is refused before it is read: a device would never end, a FIFO would block.
+TEST(TraceRead, NotARegularFileIsRefusedAtOnce) {
+  const std::string dir = temp_path("dir");
+  std::filesystem::create_directories(dir);
+  const std::string fifo = dir + "/fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0) << std::strerror(errno);
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"/dev/zero", "cannot open: a character device, not a regular file"},
+      {"/dev/urandom", "cannot open: a character device, not a regular file"},
+      {dir, "cannot open: a directory, not a regular file"},
+      {fifo, "cannot open: a FIFO, not a regular file"},
+      {dir + "/missing.trace", "cannot open: No such file or directory"},
+  };
+  for (const auto& [path, message] : cases) {
+    // Bounded: should the read block (a FIFO opened for reading waits for a writer), a writer opened here without
+    // blocking releases it, and the test fails instead of hanging.
+    std::promise<std::variant<Trace, TraceError>> promise;
+    auto future = promise.get_future();
+    std::thread reader([&promise, p = path] { promise.set_value(read_trace(p)); });
+    if (future.wait_for(10s) != std::future_status::ready) {
+      ADD_FAILURE() << path << ": read_trace blocked";
+      const int fd = ::open(fifo.c_str(), O_WRONLY | O_NONBLOCK);
+      if (fd >= 0) ::close(fd);
+    }
+    reader.join();
+    const auto read = future.get();
+    ASSERT_TRUE(std::holds_alternative<TraceError>(read)) << path;
+    EXPECT_EQ(std::get<TraceError>(read).offset, 0u) << path;
+    EXPECT_EQ(std::get<TraceError>(read).message, message) << path;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(InputFile, LimitAndKind) {
+  const std::string path = temp_path("limit.txt");
+  { std::ofstream(path) << std::string(100, 'x'); }
+  ASSERT_TRUE(std::holds_alternative<std::string>(io::read_input(path, 100)));
+  EXPECT_EQ(std::get<std::string>(io::read_input(path, 100)).size(), 100u);
+  const auto big = io::read_input(path, 99);
+  ASSERT_TRUE(std::holds_alternative<io::InputError>(big));
+  EXPECT_EQ(std::get<io::InputError>(big).reason, "100 bytes, more than the limit of 99 bytes for this kind of file");
+  EXPECT_EQ(std::get<io::InputError>(io::read_input("", 10)).reason, "an empty path");
+  EXPECT_EQ(std::get<io::InputError>(io::read_input("/dev/null", 10)).reason,
+            "a character device, not a regular file");
+  std::filesystem::remove(path);
+}
+
+// A trace read as a stream gives what the whole read gives, and its summary is the same text.
+TEST(TraceRead, StreamedSummaryIsTheWholeOne) {
+  const std::string path = temp_path("streamed.trace");
+  const Trace t = small_trace();
+  { std::ofstream(path, std::ios::binary) << bytes_of(t); }
+  const auto summary = summary_text_of_file(path);
+  ASSERT_TRUE(std::holds_alternative<std::string>(summary)) << to_string(std::get<TraceError>(summary));
+  EXPECT_EQ(std::get<std::string>(summary), summary_text(t));
+  const auto blamed = blame_text_of_file(path);
+  ASSERT_TRUE(std::holds_alternative<std::string>(blamed));
+  EXPECT_EQ(std::get<std::string>(blamed), blame_text(t));
+  const auto fingerprint = fingerprint_of_file(path);
+  ASSERT_TRUE(std::holds_alternative<TraceFingerprint>(fingerprint));
+  EXPECT_EQ(std::get<TraceFingerprint>(fingerprint).entries, t.entries.size());
+  EXPECT_EQ(std::get<TraceFingerprint>(fingerprint).digest, trace_digest(t));
+  std::filesystem::remove(path);
+}
+
 TEST(TraceRead, MissingFile) {
   auto r = read_trace(temp_path("does_not_exist.trace"));
   ASSERT_TRUE(std::holds_alternative<TraceError>(r));
@@ -576,19 +788,48 @@ TEST(TraceSummary, CountsTheNegotiation) {
   EXPECT_EQ(m.last_reason, StatusReason::lane_reached);
 }
 
-TEST(TraceSummary, OutcomeWithoutCompletion) {
+/// small_trace without its completion: no completed status, and the ego's last state short of lane 2.
+Trace without_completion() {
   Trace t = small_trace();
   t.entries.pop_back();  // the completed status
+  for (auto& [k, m] : t.entries) {
+    auto* v = std::get_if<VehicleState>(&m);
+    if (v && v->id == "ego" && k == 20) *v = state("ego", 20, 140.0, 1, 2, 0.95);
+  }
+  return t;
+}
+
+TEST(TraceSummary, OutcomeWithoutCompletion) {
+  Trace t = without_completion();
   t.entries.emplace_back(20, status(MergePhase::returned, StatusReason::f2_accelerated, 2, 2s));
   EXPECT_EQ(summarize(t).merges.front().outcome, "returned");
   t.entries.emplace_back(21, status(MergePhase::aborted, StatusReason::gave_up, 0, 2100ms));
   EXPECT_EQ(summarize(t).merges.front().outcome, "aborted");
-  Trace unfinished = small_trace();
-  unfinished.entries.pop_back();
+  Trace unfinished = without_completion();
   EXPECT_EQ(summarize(unfinished).merges.front().outcome, "unfinished");  // started, still moving at the end
   Trace none = small_trace();
   none.entries.clear();
   EXPECT_EQ(summarize(none).merges.front().outcome, "none");
+}
+
+TEST(TraceSummary, TheStatesSayCompletedNotTheStatus) {
+  // A completed status while the ego's states show lane 1 (issue 19: a forged MergeStatus): a claim, not taken.
+  Trace forged = without_completion();
+  forged.entries.emplace_back(20, status(MergePhase::completed, StatusReason::lane_reached, 2, 2s));
+  const TraceSummary s = summarize(forged);
+  EXPECT_EQ(s.merges.front().outcome, "unfinished");
+  EXPECT_FALSE(s.merges.front().completed_at);
+  ASSERT_EQ(s.contradicted.size(), 1u);
+  EXPECT_EQ(s.contradicted[0].vehicle, "ego");
+  EXPECT_NE(summary_text(forged).find("claims that contradict the motion (not taken): 1\n  2.000 s  ego completed\n"),
+            std::string::npos)
+      << summary_text(forged);
+  // States in the target lane with no status at all: completed, at the stamp of the first such state.
+  Trace silent = small_trace();
+  silent.entries.pop_back();
+  EXPECT_EQ(summarize(silent).merges.front().outcome, "completed");
+  EXPECT_EQ(summarize(silent).merges.front().completed_at, 2s);
+  EXPECT_TRUE(summarize(small_trace()).contradicted.empty());
 }
 
 TEST(TraceSummary, AnswerFromSomeoneElseIsNotAnAnswer) {

@@ -1,26 +1,29 @@
 #pragma once
 /// @file
 /// @brief What a trace says, in numbers (`row trace summary`) and in blame (`row trace blame`). Pure functions of a
-/// Trace: no I/O.
+/// Trace, and the same read from a file as a stream (`..._of_file`: memory bounded by the largest record and the
+/// requests, not by the number of states).
 
 #include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "row/trace/trace.hpp"
 
 namespace row::trace {
 
-/// One merging vehicle's lane change as its messages tell it.
+/// One merging vehicle's lane change as its states and messages tell it.
 struct MergeSummary {
   VehicleId vehicle;
-  /// "completed" when a completed status was sent; otherwise the last status decides: "returned", "aborted", or
-  /// "unfinished" (a lane change started and was still under way when the trace ended); "none" without status.
+  /// "completed" when its states show it in its target lane (the header's) with its lateral move finished;
+  /// otherwise the last status decides: "returned", "aborted", or "unfinished" (a lane change started and was still
+  /// under way when the trace ended); "none" without status. A completed status is never taken on its word.
   std::string outcome = "none";
   std::optional<Time> started_at;    ///< first started status
-  std::optional<Time> completed_at;  ///< the completed status: the lane change's time cost from the run's start
+  std::optional<Time> completed_at;  ///< the stamp of its first state in its target lane: the lane change's time cost
   std::optional<StatusReason> last_reason;
   std::uint32_t requests = 0;   ///< requests sent
   std::uint32_t consents = 0;   ///< explicit consents received
@@ -37,6 +40,9 @@ struct TraceSummary {
   std::array<std::size_t, 5> per_topic{};  ///< entries per recorded topic, in Topic order
   /// Merging vehicles of the header in its order, then any other vehicle that sent a request or a status.
   std::vector<MergeSummary> merges;
+  /// Completed statuses the states contradict: no state of the vehicle (a merging vehicle of the header) in its
+  /// target lane before or with it, or a vehicle the header does not list as merging. Not taken.
+  std::vector<MergeStatus> contradicted;
 };
 
 /// @return the numbers of `trace`. Allocates.
@@ -45,6 +51,18 @@ TraceSummary summarize(const Trace& trace);
 /// @return the text `row trace summary` prints: header, vehicles, steps, counts per topic, each merging vehicle's
 /// lane change, the events and the digest. Deterministic.
 std::string summary_text(const Trace& trace);
+
+/// @return summary_text of the trace file at `path`, read record by record (stream_trace_file), or the first problem.
+std::variant<std::string, TraceError> summary_text_of_file(const std::string& path);
+
+/// summary_text_of_file for a trace that may be incomplete: `text` is the summary of what the file holds, also when
+/// the only problem is its missing end record (`error` then says so, with TraceError::incomplete); otherwise `text`
+/// is empty whenever `error` is set.
+struct FileSummary {
+  std::string text;
+  std::optional<TraceError> error;
+};
+FileSummary summarize_file(const std::string& path);
 
 /// Who broke the right-of-way, from the referee's events.
 struct Blame {
@@ -59,6 +77,10 @@ Blame blame(const Trace& trace);
 
 /// @return the text `row trace blame` prints; "no collision" when the trace records none.
 std::string blame_text(const Trace& trace);
+
+/// @return blame_text of the trace file at `path`, read as a stream (its entries are checked, not kept), or the
+/// first problem.
+std::variant<std::string, TraceError> blame_text_of_file(const std::string& path);
 
 /// @return "12.300" for 12.3 s (fixed, millisecond precision).
 std::string seconds_text(Time t);

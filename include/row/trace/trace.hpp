@@ -86,6 +86,9 @@ struct Trace {
 struct TraceError {
   std::size_t offset = 0;
   std::string message;
+  /// The only problem is the missing end record: every record before it read and checked (a fleet killed mid-run
+  /// leaves such a file). Readers that summarise may report what it holds, and must say that it is incomplete.
+  bool incomplete = false;
 };
 /// @return "byte OFFSET: MESSAGE".
 std::string to_string(const TraceError& e);
@@ -96,12 +99,23 @@ constexpr bool is_recorded(Topic t) noexcept { return t <= Topic::merge_status; 
 /// @return the trace's description of a vehicle set up as `setup`.
 TraceVehicle to_trace_vehicle(const VehicleSetup& setup);
 
+namespace codec {
+class RunCheck;
+}
+
 /// @brief Writes a trace file record by record: header, entries, footer, in that order.
 ///
-/// Each write checks its value as the reader will (ids, enumerations, finite numbers) and refuses what the reader
-/// would refuse, so a file this writer finished always reads back. Not thread-safe; movable, not copyable.
+/// Each write checks its value as the reader will (ids, enumerations, numbers finite and in range, vehicles of the
+/// header, steps that never go back) and refuses what the reader would refuse, so a file this writer finished
+/// (footer written) always reads back. A file without its footer is refused by the reader as incomplete. Not
+/// thread-safe; movable, not copyable.
 class TraceWriter {
  public:
+  TraceWriter(TraceWriter&&) noexcept;
+  TraceWriter& operator=(TraceWriter&&) noexcept;
+  /// Writes what is held and closes the file, as close() (errors cannot be reported here).
+  ~TraceWriter();
+
   /// @brief Creates (or truncates) the file at `path`.
   /// @return the writer, or a message naming the path and the system's reason.
   static std::variant<TraceWriter, std::string> open(const std::string& path);
@@ -109,8 +123,14 @@ class TraceWriter {
   /// @return std::nullopt when written, otherwise why not (second header, invalid value, I/O error).
   std::optional<std::string> write_header(const TraceHeader& header);
   /// @brief Records `message` as written in `step` (>= -1). ClockTick and StepReport are skipped (std::nullopt).
+  /// The record is held in memory until the next flush(), write_events() or close().
   /// @return std::nullopt when written or skipped, otherwise why not (no header yet, footer written, invalid value).
   std::optional<std::string> write(std::int64_t step, const Message& message);
+  /// @brief Writes the records held since the last flush to the file in one write and flushes it. A writer that
+  /// flushes after each step (row fleet does) leaves a file of whole records, readable up to the last flushed step,
+  /// however its process ends (SIGKILL included); the header is flushed when it is written.
+  /// @return std::nullopt when every byte reached the file, otherwise the I/O error.
+  std::optional<std::string> flush();
   /// @brief Writes the footer; no entry may follow it.
   /// @return std::nullopt when written, otherwise why not.
   std::optional<std::string> write_events(const std::vector<TraceEvent>& events);
@@ -128,29 +148,74 @@ class TraceWriter {
 
   std::string path_;
   std::unique_ptr<std::ofstream> out_;
+  std::unique_ptr<codec::RunCheck> run_;  ///< from the header on
+  std::string pending_;  ///< records written since the last flush
   Phase phase_ = Phase::header;
   std::size_t entries_ = 0;
 };
 
-/// @brief The bytes of a trace file holding `trace` (header, entries, and a footer when it has events), exactly as
-/// TraceWriter would write them.
+/// @brief The bytes of a trace file holding `trace` (header, entries and the footer, with or without events),
+/// exactly as TraceWriter would write them.
 /// @return the bytes, or the first invalid value with the offset its record would have had. Allocates.
 std::variant<std::string, TraceError> serialize_trace(const Trace& trace);
 
-/// @brief Reads a trace from the bytes of a file. Never crashes, loops or allocates without bound on any input:
-/// records are at most max_record_bytes, the header must come first with schema_version 1, enumerations and lanes
-/// must be in range, numbers finite, ids of [A-Za-z0-9_-], and only a footer may end the file.
+/// @brief What a reader hands on, record by record, as it decodes a trace (stream_trace): the header first, then
+/// each entry, then the footer's events. Every value has passed the reader's checks when it arrives; after an
+/// error nothing more arrives.
+class TraceSink {
+ public:
+  virtual ~TraceSink() = default;
+  virtual void on_header(const TraceHeader& header) = 0;
+  virtual void on_entry(const TraceEntry& entry) = 0;
+  virtual void on_events(const std::vector<TraceEvent>& events) = 0;
+};
+
+/// @brief Decodes the bytes of a trace file record by record into `sink`. Never crashes, loops or allocates without
+/// bound on any input: records are at most max_record_bytes, the header must come first with schema_version 1,
+/// enumerations and lanes must be in range, numbers finite and within the seam's physical bounds, ids of
+/// [A-Za-z0-9_-] and vehicles of the header, steps never going back, and the footer (the end record) must end the
+/// file: a trace cut at a record boundary is refused as incomplete (docs/trace.md).
+/// @return std::nullopt when the whole trace was read, otherwise the first problem with its byte offset.
+std::optional<TraceError> stream_trace(std::string_view bytes, TraceSink& sink);
+
+/// @brief stream_trace over the file at `path`, read in blocks: memory stays bounded by the largest record, whatever
+/// the file's size. The file must be a regular file (row::io::open_input): a FIFO, a device or a directory is a
+/// TraceError at offset 0, and so is a missing file.
+/// @return std::nullopt when the whole trace was read, otherwise the first problem.
+std::optional<TraceError> stream_trace_file(const std::string& path, TraceSink& sink);
+
+/// @brief Reads a whole trace from the bytes of a file (stream_trace into a Trace).
 /// @return the trace, or the first problem with its byte offset.
 std::variant<Trace, TraceError> parse_trace(std::string_view bytes);
 
-/// @brief Reads the file at `path` and parses it (parse_trace).
+/// @brief Reads the whole file at `path` into a Trace (stream_trace_file). Its memory grows with the trace: the
+/// commands that need only numbers stream instead (summary_text_of_file, digest_of_file).
 /// @return the trace, or the first problem; a missing or unreadable file is a TraceError at offset 0.
 std::variant<Trace, TraceError> read_trace(const std::string& path);
+
+/// @brief The digest of trace_digest, one entry at a time.
+class TraceDigester {
+ public:
+  void add(const TraceEntry& entry);
+  std::uint64_t value() const noexcept { return hash_; }
+
+ private:
+  std::uint64_t hash_ = 0xcbf29ce484222325ull;  // FNV-1a 64 offset basis
+};
 
 /// @brief FNV-1a 64 over the deterministic serialization of the entries (steps and messages) only: the same run
 /// gives the same digest whatever the header (vendor, seed, name) and the events say.
 /// @return the digest. Pure, allocates transiently.
 std::uint64_t trace_digest(const Trace& trace);
+
+/// The entry count and digest of a trace file, as a stream.
+struct TraceFingerprint {
+  std::size_t entries = 0;
+  std::uint64_t digest = 0;
+};
+/// @return the entry count and trace_digest of the file at `path`, read as a stream (bounded memory), or the first
+/// problem.
+std::variant<TraceFingerprint, TraceError> fingerprint_of_file(const std::string& path);
 
 /// @return `digest` as 16 lower-case hex digits.
 std::string digest_hex(std::uint64_t digest);

@@ -23,6 +23,6 @@ add_library(row::transport_cyclonedds ALIAS row_transport_cyclonedds)
 target_include_directories(row_transport_cyclonedds PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(row_transport_cyclonedds
   PUBLIC row::transport_base
-  PRIVATE row_cyclonedds_wire CycloneDDS::ddsc)
+  PRIVATE row_cyclonedds_wire CycloneDDS::ddsc row::io)
 set_target_properties(row_transport_cyclonedds PROPERTIES POSITION_INDEPENDENT_CODE ON)
 row_set_warnings(row_transport_cyclonedds)

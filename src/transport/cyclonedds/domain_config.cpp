@@ -1,7 +1,8 @@
 #include "cyclonedds/domain_config.hpp"
 
-#include <fstream>
-#include <sstream>
+#include <utility>
+
+#include "row/io/input_file.hpp"
 
 namespace row::transport::cyclonedds {
 
@@ -10,22 +11,12 @@ std::variant<std::string, Error> domain_config_xml(const BackendConfig& config) 
   if (config.vendor_config_file.empty()) {
     return std::string{default_config_xml};
   }
-  std::ifstream in{config.vendor_config_file, std::ios::binary};
-  if (!in) {
-    return Error{Status::invalid_argument, "cyclonedds: cannot open vendor config file '" +
-                                               config.vendor_config_file + "'"};
+  auto text = io::read_input(config.vendor_config_file, io::max_vendor_xml_bytes);
+  if (auto* e = std::get_if<io::InputError>(&text)) {
+    return Error{Status::invalid_argument, "cyclonedds: cannot read the vendor config file '" +
+                                               config.vendor_config_file + "': " + e->reason};
   }
-  if (in.peek() == std::ifstream::traits_type::eof()) {
-    return Error{Status::invalid_argument,
-                 "cyclonedds: vendor config file '" + config.vendor_config_file + "' is empty or unreadable"};
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad() || text.fail()) {
-    return Error{Status::invalid_argument, "cyclonedds: cannot read vendor config file '" +
-                                               config.vendor_config_file + "'"};
-  }
-  std::string xml = text.str();
+  std::string xml = std::get<std::string>(std::move(text));
   if (xml.find_first_not_of(" \t\r\n") == std::string::npos) {
     return Error{Status::invalid_argument,
                  "cyclonedds: vendor config file '" + config.vendor_config_file + "' is empty"};

@@ -49,6 +49,6 @@ add_library(row::transport_fastdds ALIAS row_transport_fastdds)
 target_include_directories(row_transport_fastdds PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(row_transport_fastdds
   PUBLIC row::transport_base
-  PRIVATE row_fastdds_wire fastrtps fastcdr)
+  PRIVATE row_fastdds_wire fastrtps fastcdr row::io)
 set_target_properties(row_transport_fastdds PROPERTIES POSITION_INDEPENDENT_CODE ON)
 row_set_warnings(row_transport_fastdds)

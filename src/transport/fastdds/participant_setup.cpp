@@ -15,6 +15,9 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <variant>
+
+#include "row/io/input_file.hpp"
 
 namespace row::transport::fastdds {
 namespace dds = eprosima::fastdds::dds;
@@ -53,6 +56,12 @@ std::variant<dds::DomainParticipantQos, Error> load_profile(const BackendConfig&
     if (find_profile(*factory, qos)) return qos;
     return Error{Status::vendor_error,
                  "fastdds: the compiled-in profile 'row_participant' (config/fastdds-loopback.xml) did not load"};
+  }
+  // Fast DDS opens the file itself: refuse a FIFO, a device or a huge file before it does (it would block or read on).
+  auto checked = io::open_input(config.vendor_config_file, io::max_vendor_xml_bytes);
+  if (auto* e = std::get_if<io::InputError>(&checked)) {
+    return Error{Status::invalid_argument,
+                 "fastdds: cannot read vendor_config_file '" + config.vendor_config_file + "': " + e->reason};
   }
   if (factory->load_XML_profiles_file(config.vendor_config_file) != ReturnCode::RETCODE_OK) {
     return Error{Status::invalid_argument,
