@@ -3,13 +3,16 @@
 #include <google/protobuf/io/tokenizer.h>
 #include <google/protobuf/text_format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
 
 #include "row/core/areas.hpp"
+#include "row/io/input_file.hpp"
 #include "row/scenario.pb.h"
 #include "scenario_parts.hpp"
 #include "row/sim/traffic.hpp"
@@ -79,6 +82,98 @@ bool known_vendor(const std::string& v) {
   return v == "cyclonedds" || v == "fastdds" || v == "inproc" || v == "mixed";
 }
 
+/// Every text field of a scenario (name, vendor, ids, prefixes, expectation names): at most this many bytes of
+/// valid UTF-8. A name reaches file names, trace headers and summary lines.
+constexpr std::size_t kMaxTextBytes = 256;
+
+/// @return whether `s` is well-formed UTF-8 (no overlong forms, no surrogates, nothing beyond U+10FFFF).
+bool valid_utf8(const std::string& s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    // The continuation bytes a lead byte announces, and the smallest code point that needs that many.
+    const std::size_t extra = c >= 0xC2 && c <= 0xDF ? 1 : c >= 0xE0 && c <= 0xEF ? 2 : c >= 0xF0 && c <= 0xF4 ? 3 : 0;
+    if (extra == 0 || i + extra >= s.size()) return false;
+    const std::uint32_t smallest = extra == 1 ? 0x80 : extra == 2 ? 0x800 : 0x10000;
+    std::uint32_t code = c & (0x3FU >> extra);
+    for (std::size_t k = 1; k <= extra; ++k) {
+      const auto b = static_cast<unsigned char>(s[i + k]);
+      if ((b & 0xC0U) != 0x80U) return false;
+      code = (code << 6U) | (b & 0x3FU);
+    }
+    if (code < smallest || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return false;
+    i += extra + 1;
+  }
+  return true;
+}
+
+/// Appends to `out` a problem for every enum field of `m` (nested messages included) whose number the schema does
+/// not name (the text format takes `strategy: 7` for an enum), and for every text field that is longer than
+/// kMaxTextBytes or not valid UTF-8. `tree`: where the fields of `m` stood, or null.
+void check_fields(const google::protobuf::Message& m, const google::protobuf::TextFormat::ParseInfoTree* tree,
+                  const std::string& file, std::vector<Problem>& out) {
+  using google::protobuf::FieldDescriptor;
+  const auto* reflection = m.GetReflection();
+  std::vector<const FieldDescriptor*> fields;
+  reflection->ListFields(m, &fields);
+  for (const auto* f : fields) {
+    const int count = f->is_repeated() ? reflection->FieldSize(m, f) : 1;
+    for (int i = 0; i < count; ++i) {
+      const int index = f->is_repeated() ? i : -1;
+      const int line = tree ? tree->GetLocation(f, index).line + 1 : 0;
+      auto problem = [&](const std::string& message) { out.push_back(Problem{file, line, 0, message}); };
+      if (f->cpp_type() == FieldDescriptor::CPPTYPE_ENUM) {
+        const int value = f->is_repeated() ? reflection->GetRepeatedEnumValue(m, f, i) : reflection->GetEnumValue(m, f);
+        if (f->enum_type()->FindValueByNumber(value) == nullptr) {
+          std::string names;
+          for (int k = 0; k < f->enum_type()->value_count(); ++k) {
+            names += (k == 0 ? "" : ", ") + f->enum_type()->value(k)->name();
+          }
+          problem(f->name() + " " + std::to_string(value) + " is not one of " + names);
+        }
+      } else if (f->cpp_type() == FieldDescriptor::CPPTYPE_STRING) {
+        const std::string text = f->is_repeated() ? reflection->GetRepeatedString(m, f, i) : reflection->GetString(m, f);
+        if (text.size() > kMaxTextBytes) {
+          problem(f->name() + " is " + std::to_string(text.size()) + " bytes long, more than " +
+                  std::to_string(kMaxTextBytes));
+        } else if (!valid_utf8(text)) {
+          problem(f->name() + " is not valid UTF-8");
+        }
+      } else if (f->cpp_type() == FieldDescriptor::CPPTYPE_MESSAGE) {
+        const auto& nested = f->is_repeated() ? reflection->GetRepeatedMessage(m, f, i) : reflection->GetMessage(m, f);
+        check_fields(nested, tree ? tree->GetTreeForNested(f, index) : nullptr, file, out);
+      }
+    }
+  }
+}
+
+/// Appends a problem for every two vehicles of the same lane whose fronts are closer than a vehicle length at the
+/// start (the referee would call that a collision at 0 s). `lines[i]`: the line of vehicle i (its traffic block).
+void check_overlaps(const Plan& plan, const std::vector<int>& lines, const std::string& file,
+                    std::vector<Problem>& out) {
+  std::vector<std::size_t> order(plan.vehicles.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  auto at = [&](std::size_t i) -> const VehicleSetup& { return plan.vehicles[i].setup; };
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return at(a).lane != at(b).lane ? at(a).lane < at(b).lane : at(a).position_m < at(b).position_m;
+  });
+  const double length = plan.params.vehicle_length_m;
+  for (std::size_t k = 1; k < order.size(); ++k) {
+    const auto& rear = at(order[k - 1]);
+    const auto& front = at(order[k]);
+    if (rear.lane != front.lane || front.position_m - rear.position_m >= length) continue;
+    std::ostringstream why;
+    why << "vehicles '" << rear.id << "' and '" << front.id << "' overlap in lane " << front.lane
+        << " at the start: their fronts are " << front.position_m - rear.position_m
+        << " m apart, less than a vehicle length (" << length << " m)";
+    out.push_back(Problem{file, std::max(lines[order[k - 1]], lines[order[k]]), 0, why.str()});
+  }
+}
+
 constexpr LaneIndex kLaneCount = 4;  // L0..L3 (Fig 11); the seam's validation allows the same
 // Positions the seam accepts: a vehicle beyond would have every state refused as out_of_range.
 const double kMaxAbsPosition = transport::ValidationLimits{}.max_abs_position_m;
@@ -114,6 +209,8 @@ PlanOrProblems parse(const std::string& text, const std::string& file, const Ove
     return problems;
   }
   auto problem = [&](int line, std::string message) { problems.push_back(Problem{file, line, 0, std::move(message)}); };
+  check_fields(s, &where, file, problems);
+  if (!problems.empty()) return problems;  // later messages quote these texts
 
   Plan plan;
   plan.name = s.name();
@@ -163,6 +260,7 @@ PlanOrProblems parse(const std::string& text, const std::string& file, const Ove
     }
   };
 
+  std::vector<int> lines;  // of each vehicle of the plan: its own line or its traffic block's
   std::map<std::size_t, std::uint64_t> explicit_seeds;  // placed vehicles with a seed of their own
   for (int i = 0; i < s.vehicles_size(); ++i) {
     const auto& in = s.vehicles(i);
@@ -196,6 +294,7 @@ PlanOrProblems parse(const std::string& text, const std::string& file, const Ove
     }
     check_vehicle(v, line);
     plan.vehicles.push_back(PlannedVehicle{v, "", 0});
+    lines.push_back(line);
     if (in.has_seed()) explicit_seeds[plan.vehicles.size() - 1] = in.seed();
   }
 
@@ -241,10 +340,12 @@ PlanOrProblems parse(const std::string& text, const std::string& file, const Ove
     for (auto& v : generated) {
       check_vehicle(v, line);
       plan.vehicles.push_back(PlannedVehicle{std::move(v), "", 0});
+      lines.push_back(line);
     }
   }
   if (overrides.vehicles && plan.vehicles.size() > *overrides.vehicles) plan.vehicles.resize(*overrides.vehicles);
   if (plan.vehicles.empty()) problem(0, "the scenario has no vehicles");
+  check_overlaps(plan, lines, file, problems);
   for (int i = 0; i < s.channel_faults_size(); ++i) {
     if (auto bad = detail::channel_fault_of(s.channel_faults(i), plan.channel_faults)) {
       problem(line_of(where, s, "channel_faults", i), *bad);
@@ -270,11 +371,11 @@ std::uint64_t channel_seed(std::uint64_t vehicle_seed) noexcept {
 }
 
 PlanOrProblems load(const std::string& path, const Overrides& overrides) {
-  std::ifstream in(path);
-  if (!in) return std::vector<Problem>{Problem{path, 0, 0, "cannot read the file"}};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse(text.str(), path, overrides);
+  auto text = io::read_input(path, io::max_scenario_bytes);
+  if (auto* e = std::get_if<io::InputError>(&text)) {
+    return std::vector<Problem>{Problem{path, 0, 0, "cannot read the scenario: " + e->reason}};
+  }
+  return parse(std::get<std::string>(text), path, overrides);
 }
 
 const std::string& default_scenario_text() {

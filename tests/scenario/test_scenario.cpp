@@ -57,8 +57,8 @@ TEST(Scenario, UnknownFieldsAreErrorsWithTheirLine) {
 TEST(Scenario, SemanticErrorsNameTheLineOfTheirVehicle) {
   const auto problems = problems_of(R"(schema_version: 1
 vehicles { id: "ok" lane: 1 speed_mps: 20 }
-vehicles { id: "bad id!" lane: 1 speed_mps: 20 }
-vehicles { id: "fast" lane: 1 speed_mps: 31 }
+vehicles { id: "bad id!" lane: 1 position_m: 100 speed_mps: 20 }
+vehicles { id: "fast" lane: 1 position_m: 200 speed_mps: 31 }
 vehicles { id: "ok" lane: 7 speed_mps: 20 }
 vehicles { id: "jump" lane: 0 speed_mps: 20 merging { target_lane: 2 } }
 )");
@@ -85,8 +85,8 @@ TEST(Scenario, SchemaVersionAndVendorAreChecked) {
 
 TEST(Scenario, TrafficExpandsTheSameForASeedAndDifferentlyForAnother) {
   const std::string text = std::string(kTwoCars) +
-                           "traffic { lane: 2 flow_veh_h: 1200 speed_mps: 20 from_m: -500 to_m: 200 "
-                           "driving { responder: PROBABILISTIC consent_probability: 0.25 } }\n";
+                           "traffic { lane: 2 flow_veh_h: 1200 speed_mps: 20 from_m: -900 to_m: -100 "
+                           "driving { responder: PROBABILISTIC consent_probability: 0.25 } }\n";  // behind f2
   const Plan a = plan_of(text);
   const Plan b = plan_of(text);
   Overrides other;
@@ -135,6 +135,86 @@ TEST(Scenario, VehicleSeedsDifferPerIndexAndSeed) {
   EXPECT_NE(vehicle_seed(1, 0), vehicle_seed(1, 1));
   EXPECT_NE(vehicle_seed(1, 0), vehicle_seed(2, 0));
   EXPECT_EQ(vehicle_seed(7, 3), vehicle_seed(7, 3));
+}
+
+// Vehicles that overlap at the start (same lane, fronts closer than a vehicle length, 5 m by default): the referee
+// would call it a collision at 0 s. Exactly one length apart they touch, and that is allowed.
+//
+//   lane 1:   [a]==>  (front at 0)      [b]==>  (front at 4.9): overlap        [c]==> (front at 9.9): touches b
+TEST(Scenario, VehiclesThatOverlapAtTheStartAreRefused) {
+  const auto problems = problems_of(R"(schema_version: 1
+vehicles { id: "a" lane: 1 position_m: 0 speed_mps: 20 }
+vehicles { id: "b" lane: 1 position_m: 4.9 speed_mps: 20 }
+vehicles { id: "c" lane: 1 position_m: 9.9 speed_mps: 20 }
+vehicles { id: "d" lane: 2 position_m: 0 speed_mps: 20 }
+)");
+  ASSERT_EQ(problems.size(), 1U);
+  EXPECT_EQ(problems[0].line, 3);
+  EXPECT_NE(problems[0].message.find("'a' and 'b' overlap in lane 1"), std::string::npos) << problems[0].message;
+}
+
+TEST(Scenario, APlacedVehicleInsideGeneratedTrafficIsRefused) {
+  const std::string traffic =
+      "traffic { lane: 2 flow_veh_h: 1200 speed_mps: 20 from_m: -500 to_m: 200 max_vehicles: 3 }\n";
+  const Plan free = plan_of(std::string("schema_version: 1\n") + traffic);
+  ASSERT_EQ(free.vehicles.size(), 3U);
+  const double at = free.vehicles[1].setup.position_m + 1.0;  // one metre ahead of t1's front
+  const std::string text = "schema_version: 1\nvehicles { id: \"x\" lane: 2 position_m: " + std::to_string(at) +
+                           " speed_mps: 20 }\n" + traffic;
+  const auto problems = problems_of(text);
+  ASSERT_EQ(problems.size(), 1U);
+  EXPECT_NE(problems[0].message.find("'t1' and 'x' overlap in lane 2"), std::string::npos) << problems[0].message;
+  EXPECT_EQ(problems[0].line, 3);  // the traffic block's line
+}
+
+TEST(Scenario, EnumValuesTheSchemaDoesNotNameAreRefused) {
+  // The text format takes a number for an enum; proto3 keeps an unknown one (and the strategy ran as NEW).
+  auto one = [](const std::string& vehicle) {
+    return problems_of("schema_version: 1\nvehicles { id: \"a\" lane: 1 speed_mps: 20 " + vehicle + " }\n");
+  };
+  const auto strategy = one("merging { strategy: 7 target_lane: 2 }");
+  ASSERT_EQ(strategy.size(), 1U);
+  EXPECT_EQ(strategy[0].line, 2);
+  EXPECT_EQ(strategy[0].message, "strategy 7 is not one of NEW, RSS");
+  EXPECT_EQ(one("driving { responder: 9 }").at(0).message, "responder 9 is not one of RATIONAL, PROBABILISTIC, HUMAN");
+  EXPECT_EQ(one("merging { target_lane: 2 answers { responder: -1 } }").at(0).message.rfind("responder -1", 0), 0U);
+  EXPECT_EQ(one("fault { kind: 99 }").at(0).message.rfind("kind 99 is not one of NO_FAULT", 0), 0U);
+  EXPECT_EQ(problems_of("schema_version: 1\nclock: 2\nvehicles { id: \"a\" }\n").at(0).line, 2);
+  EXPECT_TRUE(one("merging { strategy: 1 target_lane: 2 }").empty());  // 1 is RSS
+}
+
+TEST(Scenario, TextsAreBoundedValidUtf8) {
+  const std::string vehicle = "vehicles { id: \"a\" lane: 1 speed_mps: 20 }\n";
+  auto named = [&](const std::string& name) {
+    return problems_of("schema_version: 1\nname: \"" + name + "\"\n" + vehicle);
+  };
+  EXPECT_TRUE(named(std::string(256, 'n')).empty());
+  EXPECT_TRUE(named("Fahrstreifenwechsel \xc3\xbc \xe2\x86\x92").empty());  // u-umlaut, an arrow
+  const auto long_name = named(std::string(10 * 1024 * 1024, 'n'));  // 10 MB
+  ASSERT_EQ(long_name.size(), 1U);
+  EXPECT_EQ(long_name[0].line, 2);
+  EXPECT_EQ(long_name[0].message, "name is 10485760 bytes long, more than 256");
+  for (const char* bad : {"\xff", "a\xc3", "\xc0\xaf", "\xed\xa0\x80", "\xf4\x90\x80\x80"}) {
+    const auto p = named(bad);  // a stray byte, a cut sequence, an overlong '/', a surrogate, beyond U+10FFFF
+    ASSERT_EQ(p.size(), 1U) << bad;
+    EXPECT_EQ(p[0].message, "name is not valid UTF-8");
+  }
+  const auto id = problems_of("schema_version: 1\nvehicles { id: \"" + std::string(300, 'i') + "\" }\n");
+  ASSERT_EQ(id.size(), 1U);  // once, and without quoting the 300 bytes
+  EXPECT_EQ(id[0].message, "id is 300 bytes long, more than 256");
+}
+
+TEST(Scenario, APathThatIsNotARegularFileIsOneProblem) {
+  for (const char* path : {"/", "/dev/null"}) {
+    auto r = load(path);
+    ASSERT_TRUE(std::holds_alternative<std::vector<Problem>>(r)) << path;
+    const auto& problems = std::get<std::vector<Problem>>(r);
+    ASSERT_EQ(problems.size(), 1U);
+    const std::string suffix = "not a regular file";  // "cannot read the scenario: a directory, not a regular file"
+    const std::string& m = problems[0].message;
+    EXPECT_TRUE(m.size() >= suffix.size() && m.compare(m.size() - suffix.size(), suffix.size(), suffix) == 0)
+        << path << ": " << m;
+  }
 }
 
 }  // namespace
