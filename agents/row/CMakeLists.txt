@@ -14,12 +14,12 @@ target_include_directories(row_hosts_proto PUBLIC ${_gen})
 target_link_libraries(row_hosts_proto PUBLIC protobuf::libprotobuf)
 add_library(row_hosts STATIC hosts_file.cpp)
 target_include_directories(row_hosts PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(row_hosts PUBLIC row::scenario PRIVATE row_hosts_proto row::transport_base)
+target_link_libraries(row_hosts PUBLIC row::scenario PRIVATE row_hosts_proto row::transport_base row::io)
 row_set_warnings(row_hosts)
 
 add_executable(row main.cpp cmd_areas.cpp cmd_simulate.cpp cmd_scenario.cpp cmd_vehicle.cpp cmd_fleet.cpp cmd_trace.cpp
-  plan_options.cpp fleet_run.cpp children.cpp signals.cpp cmd_security.cpp cmd_experiment.cpp cmd_conform.cpp)
-target_link_libraries(row PRIVATE row_hosts row::fleet row::sim row::transport row::trace row::experiment row::conform CLI11::CLI11 nlohmann_json::nlohmann_json)
+  plan_options.cpp option_checks.cpp fleet_run.cpp children.cpp signals.cpp cmd_security.cpp cmd_experiment.cpp cmd_conform.cpp)
+target_link_libraries(row PRIVATE row_hosts row::fleet row::sim row::transport row::trace row::experiment row::conform row::io CLI11::CLI11 nlohmann_json::nlohmann_json)
 row_set_warnings(row)
 # row bench (docs/performance.md): the measuring is in bench/ (row::bench).
 target_sources(row PRIVATE cmd_bench.cpp)

@@ -5,6 +5,8 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "exit_codes.hpp"
+#include "option_checks.hpp"
 #include "row/core/areas.hpp"
 
 namespace row::cli {
@@ -42,16 +44,17 @@ void add_areas(CLI::App& app, Context& context) {
   auto options = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("areas", "Print the forbidden and negotiable areas (Eq 1, 4-7) and RSS distances");
   cmd->footer(kFields);
-  cmd->add_option("--v-ego", options->v_ego, "speed of the merging vehicle, m/s")->capture_default_str();
-  cmd->add_option("--v-l1", options->v_l1, "speed of the leader in the original lane, m/s")->capture_default_str();
-  cmd->add_option("--v-l2", options->v_l2, "speed of the leader in the target lane, m/s")->capture_default_str();
-  cmd->add_option("--v-f2", options->v_f2, "speed of the follower in the target lane, m/s")->capture_default_str();
+  const CLI::Validator speed = finite_in(0.0, Params{}.v_max_mps);
+  cmd->add_option("--v-ego", options->v_ego, "speed of the merging vehicle, m/s")->capture_default_str()->check(speed);
+  cmd->add_option("--v-l1", options->v_l1, "speed of the leader in the original lane, m/s")->capture_default_str()->check(speed);
+  cmd->add_option("--v-l2", options->v_l2, "speed of the leader in the target lane, m/s")->capture_default_str()->check(speed);
+  cmd->add_option("--v-f2", options->v_f2, "speed of the follower in the target lane, m/s")->capture_default_str()->check(speed);
   cmd->callback([options, &context] {
     const Params p;
     const Options& o = *options;
     if (!check_speed("--v-ego", o.v_ego, p) || !check_speed("--v-l1", o.v_l1, p) ||
         !check_speed("--v-l2", o.v_l2, p) || !check_speed("--v-f2", o.v_f2, p)) {
-      context.exit_code = 2;
+      context.exit_code = to_int(ExitCode::usage);
       return;
     }
     // Every value below exists: the speeds were checked above.

@@ -12,13 +12,18 @@
 #include <iostream>
 #include <optional>
 #include <sstream>
+#include <tuple>
+#include <variant>
 
 #include "children.hpp"
 #include "commands.hpp"
+#include "exit_codes.hpp"
+#include "option_checks.hpp"
 #include "row/experiment/failure.hpp"
 #include "row/experiment/lane_change.hpp"
 #include "row/experiment/report.hpp"
 #include "row/experiment/trial_scenario.hpp"
+#include "row/io/input_file.hpp"
 
 namespace row::cli {
 namespace {
@@ -29,30 +34,75 @@ constexpr std::chrono::milliseconds gnuplot_bound{120000};
 namespace fs = std::filesystem;
 namespace ex = row::experiment;
 
-constexpr int exit_ok = 0;
-constexpr int exit_failed = 1;  // a file could not be written, gnuplot failed, a trial collided
-constexpr int exit_usage = 2;
+constexpr int exit_ok = to_int(ExitCode::ok);
+constexpr int exit_failed = to_int(ExitCode::failed);  // a file could not be written, gnuplot failed, a trial collided
+constexpr int exit_usage = to_int(ExitCode::usage);
 
-/// "200:1600:100" (from:to:step, inclusive) or "600,1200". @return the values, or empty when the text is bad.
-std::vector<double> parse_list(const std::string& text) {
-  std::vector<double> out;
-  double from = 0, to = 0, step = 0;
-  char c1 = 0, c2 = 0;
-  std::istringstream range(text);
-  if (text.find(':') != std::string::npos) {
-    if (!(range >> from >> c1 >> to >> c2 >> step) || c1 != ':' || c2 != ':' || !(step > 0) || to < from) return {};
-    for (int i = 0; from + i * step <= to + 1e-9; ++i) out.push_back(from + i * step);
-    return out;
-  }
+/// The most values one list option (--flows, --budgets, --losses, ...) may hold: each is a point of the experiment,
+/// so a range's count is bounded before any value is made (docs/experiments.md).
+constexpr std::size_t max_list_points = 1000;
+
+/// @return `text` as one finite number, or std::nullopt.
+std::optional<double> number_of(const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  char* end = nullptr;
+  const double x = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size() || !std::isfinite(x)) return std::nullopt;
+  return x;
+}
+
+/// "200:1600:100" (from:to:step, inclusive) or "600,1200".
+/// @return the values, or a one-line reason: a component that is no finite number, a step that is not positive,
+/// to < from, or more than max_list_points values.
+std::variant<std::vector<double>, std::string> parse_list(const std::string& text) {
+  std::vector<std::string> parts;
+  const char separator = text.find(':') != std::string::npos ? ':' : ',';
   std::istringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    char* end = nullptr;
-    const double x = std::strtod(item.c_str(), &end);
-    if (item.empty() || end != item.c_str() + item.size() || !std::isfinite(x)) return {};
-    out.push_back(x);
+  for (std::string item; std::getline(in, item, separator);) parts.push_back(item);
+  if (text.empty() || text.back() == separator) parts.push_back("");
+  std::vector<double> values;
+  for (const auto& item : parts) {
+    const auto x = number_of(item);
+    if (!x) return "'" + item.substr(0, 40) + "' is not a finite number";
+    values.push_back(*x);
   }
+  if (separator == ',') {
+    if (values.size() > max_list_points) {
+      return std::to_string(values.size()) + " values, more than " + std::to_string(max_list_points);
+    }
+    return values;
+  }
+  if (values.size() != 3) return std::string("a range is from:to:step");
+  const double from = values[0], to = values[1], step = values[2];
+  if (!(step > 0)) return std::string("the step of from:to:step must be positive");
+  if (to < from) return std::string("from:to:step needs to >= from");
+  const double count = std::floor((to - from) / step + 1e-9) + 1;  // finite: both are finite and step > 0
+  if (!(count <= static_cast<double>(max_list_points))) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%.4g points, more than %zu", count, max_list_points);
+    return std::string(buf);
+  }
+  std::vector<double> out;
+  for (int i = 0; i < static_cast<int>(count); ++i) out.push_back(from + i * step);
   return out;
+}
+
+/// @return the values of a list the caller checked already (empty when it is bad).
+std::vector<double> values_of(const std::string& text) {
+  auto parsed = parse_list(text);
+  return std::holds_alternative<std::vector<double>>(parsed) ? std::get<std::vector<double>>(std::move(parsed))
+                                                             : std::vector<double>{};
+}
+
+/// @return the values of option `name`, or std::nullopt after telling the user why not.
+std::optional<std::vector<double>> list_option(const char* name, const std::string& text) {
+  auto parsed = parse_list(text);
+  if (auto* why = std::get_if<std::string>(&parsed)) {
+    std::cerr << "row experiment: " << name << " " << text.substr(0, 80) << ": " << *why
+              << " (from:to:step or a,b,c)\n";
+    return std::nullopt;
+  }
+  return std::get<std::vector<double>>(std::move(parsed));
 }
 
 bool write_file(const fs::path& path, const std::string& text) {
@@ -63,19 +113,27 @@ bool write_file(const fs::path& path, const std::string& text) {
   return static_cast<bool>(out);
 }
 
+/// The largest CSV file `row experiment compare` reads back (row::io::read_input).
+constexpr std::uint64_t max_csv_bytes = std::uint64_t{64} << 20;
+
+/// @return the text of `path`, or std::nullopt when it is absent or refused (a FIFO, a device, over max_csv_bytes:
+/// then said on stderr).
 std::optional<std::string> read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(path, ec))) return std::nullopt;
+  auto text = io::read_input(path.string(), max_csv_bytes);
+  if (auto* e = std::get_if<io::InputError>(&text)) {
+    std::cerr << "row experiment: " << path.string() << ": " << e->reason << '\n';
+    return std::nullopt;
+  }
+  return std::get<std::string>(std::move(text));
 }
 
 /// Writes `name`.gp and runs it; @return true when `name`.png was drawn.
 bool plot(const fs::path& dir, const std::string& name, const std::string& script) {
   const fs::path gp = dir / (name + ".gp");
   if (!write_file(gp, script)) return false;
-  if (auto error = run_to_completion("gnuplot", {"gnuplot", gp.string()}, gnuplot_bound)) {
+  if (auto error = run_gnuplot(gp.string(), (dir / (name + ".gnuplot.log")).string(), gnuplot_bound)) {
     std::cerr << "row experiment: " << *error << '\n';
     return false;
   }
@@ -203,7 +261,7 @@ bool run_loss_sweep(const Options& o) {
   sim::MergeTrialSetup base;
   base.time_cap = from_seconds(o.cap_s);
   if (base_params(o, base.params)) return false;
-  const std::vector<double> losses = parse_list(o.losses);
+  const std::vector<double> losses = values_of(o.losses);  // checked by run_failure_experiments
   const std::vector<ex::StrategyArm> arms{{StrategyKind::new_strategy, o.loss_consent}, {StrategyKind::rss, 0.0}};
   const auto points = ex::loss_grid(arms, losses, o.loss_flow);
   const unsigned workers = ex::worker_count(o.threads);
@@ -237,7 +295,12 @@ int run_failure_experiments(const Options& o, bool loss) {
     std::cerr << "row experiment: " << *bad << '\n';
     return exit_usage;
   }
-  const std::vector<double> losses = parse_list(o.losses);
+  std::vector<double> losses;
+  if (loss) {
+    auto parsed = list_option("--losses", o.losses);
+    if (!parsed) return exit_usage;
+    losses = std::move(*parsed);
+  }
   if (loss && (losses.empty() || std::any_of(losses.begin(), losses.end(), [](double l) { return !(l >= 0 && l <= 1); }))) {
     std::cerr << "row experiment: --losses takes drop probabilities in [0, 1]: a,b,c or from:to:step\n";
     return exit_usage;
@@ -254,12 +317,14 @@ int run_failure_experiments(const Options& o, bool loss) {
 }
 
 int run_experiments(const Options& o, bool fig9, bool fig10, bool table2 = false) {
-  const std::vector<double> flows9 = parse_list(o.flows);
-  const std::vector<double> flows10 = parse_list(o.fig10_flows);
-  const std::vector<double> budgets = parse_list(o.budgets);
-  if ((fig9 && flows9.empty()) || (fig10 && (flows10.empty() || budgets.empty()))) {
-    std::cerr << "row experiment: --flows, --fig10-flows and --budgets take from:to:step or a,b,c\n";
-    return exit_usage;
+  std::vector<double> flows9, flows10, budgets;
+  for (auto [name, text, values, wanted] :
+       {std::tuple{"--flows", &o.flows, &flows9, fig9}, std::tuple{"--fig10-flows", &o.fig10_flows, &flows10, fig10},
+        std::tuple{"--budgets", &o.budgets, &budgets, fig10}}) {
+    if (!wanted) continue;
+    auto parsed = list_option(name, *text);
+    if (!parsed) return exit_usage;
+    *values = std::move(*parsed);
   }
   for (const double f : fig9 ? flows9 : flows10) {
     if (!(f >= 50.0 && f <= 3000.0)) {
@@ -340,12 +405,16 @@ struct TrialOptions {
 void add_trial_options(CLI::App& cmd, TrialOptions& t) {
   cmd.add_option("--strategy", t.strategy, "new or rss")->check(CLI::IsMember({"new", "rss"}))->capture_default_str();
   cmd.add_option("--consent", t.consent, "consent probability of the target lane (new strategy)")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(finite_in(0.0, 1.0))
       ->capture_default_str();
-  cmd.add_option("--flow", t.flow, "target-lane flow, veh/h")->check(CLI::Range(50.0, 3000.0))->capture_default_str();
-  cmd.add_option("--seed", t.seed, "the experiment's seed (as row experiment --seed)")->capture_default_str();
-  cmd.add_option("--index", t.index, "the trial's index within its point (0-based)")->capture_default_str();
-  cmd.add_option("--cap", t.cap_s, "trial time cap, s")->check(CLI::Range(1.0, 3600.0))->capture_default_str();
+  cmd.add_option("--flow", t.flow, "target-lane flow, veh/h")->check(finite_in(50.0, 3000.0))->capture_default_str();
+  cmd.add_option("--seed", t.seed, "the experiment's seed (as row experiment --seed)")
+      ->capture_default_str()
+      ->transform(unsigned_decimal());
+  cmd.add_option("--index", t.index, "the trial's index within its point (0-based)")
+      ->capture_default_str()
+      ->transform(unsigned_decimal());
+  cmd.add_option("--cap", t.cap_s, "trial time cap, s")->check(finite_in(1.0, 3600.0))->capture_default_str();
 }
 
 /// The setup and seed of trial `index` of the point (strategy, consent, flow), exactly as the experiments run it.
@@ -360,11 +429,13 @@ std::pair<sim::MergeTrialSetup, std::uint64_t> trial_of(const TrialOptions& t) {
 }
 
 void add_run_options(CLI::App& cmd, Options& o, bool fig9, bool fig10, bool loss = false) {
-  cmd.add_option("--trials", o.trials, "trials per point")->check(CLI::Range(1, 1000000))->capture_default_str();
+  cmd.add_option("--trials", o.trials, "trials per point")->transform(integer_in(1, 1000000))->capture_default_str();
   cmd.add_option("--seed", o.seed, "base seed; trial k of a point has seed SplitMix64(seed, point, k)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->transform(unsigned_decimal());
   cmd.add_option("--threads", o.threads, "worker threads (0: every core); the output does not depend on it")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->transform(integer_in(0, 1024));
   cmd.add_option("--out", o.out, "directory for the CSV files, plots and comparison.md")->capture_default_str();
   if (fig9) {
     cmd.add_option("--flows", o.flows, "Fig 9 flows, veh/h: from:to:step or a,b,c")->capture_default_str();
@@ -374,18 +445,23 @@ void add_run_options(CLI::App& cmd, Options& o, bool fig9, bool fig10, bool loss
     cmd.add_option("--budgets", o.budgets, "Fig 10 time budgets, s: from:to:step or a,b,c")->capture_default_str();
   }
   cmd.add_option("--cap", o.cap_s, "trial time cap, s: a lane change not done by then counts at the cap")
-      ->check(CLI::Range(1.0, 3600.0))
+      ->check(finite_in(1.0, 3600.0))
       ->capture_default_str();
   cmd.add_option("--drop-back", o.drop_back_mps,
                  "sensitivity: Params::drop_back_speed_delta_mps, m/s (how fast the ego moves from gap to gap)")
-      ->capture_default_str();
-  cmd.add_option("--lateral", o.lateral_s, "sensitivity: Params::lateral_duration_s, s")->capture_default_str();
+      ->capture_default_str()
+      ->check(finite_in(0.0, 100.0));
+  cmd.add_option("--lateral", o.lateral_s, "sensitivity: Params::lateral_duration_s, s")
+      ->capture_default_str()
+      ->check(duration_s(60.0));
   if (loss) {
     cmd.add_option("--losses", o.losses, "loss sweep: drop probabilities on every topic, a,b,c")
         ->capture_default_str();
-    cmd.add_option("--loss-flow", o.loss_flow, "loss sweep: target-lane flow, veh/h")->capture_default_str();
+    cmd.add_option("--loss-flow", o.loss_flow, "loss sweep: target-lane flow, veh/h")
+        ->capture_default_str()
+        ->check(finite_in(50.0, 3000.0));
     cmd.add_option("--loss-consent", o.loss_consent, "loss sweep: consent probability of the new strategy's arm")
-        ->check(CLI::Range(0.0, 1.0))
+        ->check(finite_in(0.0, 1.0))
         ->capture_default_str();
   }
 }

@@ -4,6 +4,7 @@
 #include <map>
 
 #include "commands.hpp"
+#include "option_checks.hpp"
 #include "row/sim/merge_trial.hpp"
 
 namespace row::cli {
@@ -26,14 +27,14 @@ void add_simulate(CLI::App& app, Context& context) {
   cmd->add_option("--responder", o->responder, "target-lane vehicles: rational, probabilistic or human")
       ->check(CLI::IsMember({"rational", "probabilistic", "human"}))
       ->capture_default_str();
-  cmd->add_option("--flow", o->flow, "target-lane flow, veh/h")->check(CLI::Range(50.0, 3000.0))->capture_default_str();
+  cmd->add_option("--flow", o->flow, "target-lane flow, veh/h")->check(finite_in(50.0, 3000.0))->capture_default_str();
   cmd->add_option("--consent", o->consent, "consent probability of target-lane vehicles")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(finite_in(0.0, 1.0))
       ->capture_default_str();
-  cmd->add_option("--seed", o->seed, "seed of the first trial")->capture_default_str();
-  cmd->add_option("--cap", o->cap_s, "time cap of a trial, s")->check(CLI::Range(1.0, 3600.0))->capture_default_str();
+  cmd->add_option("--seed", o->seed, "seed of the first trial")->capture_default_str()->transform(unsigned_decimal());
+  cmd->add_option("--cap", o->cap_s, "time cap of a trial, s")->check(finite_in(1.0, 3600.0))->capture_default_str();
   cmd->add_option("--trials", o->trials, "number of trials (seeds seed, seed+1, ...)")
-      ->check(CLI::Range(1, 100000))
+      ->transform(integer_in(1, 100000))
       ->capture_default_str();
   cmd->callback([o, &context] {
     sim::MergeTrialSetup s;

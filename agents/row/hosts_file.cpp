@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 
+#include "row/io/input_file.hpp"
 #include "row/hosts.pb.h"
 #include "row/transport/network_config.hpp"
 
@@ -111,11 +112,11 @@ PartsOrProblems parse_hosts(const std::string& text, const std::string& file, co
 }
 
 PartsOrProblems load_hosts(const std::string& path, const scenario::Plan& plan) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  if (in) text << in.rdbuf();
-  if (!in || in.bad()) return std::vector<scenario::Problem>{{path, 0, 0, "cannot read the hosts file"}};
-  return parse_hosts(text.str(), path, plan);
+  auto text = io::read_input(path, io::max_hosts_bytes);
+  if (auto* e = std::get_if<io::InputError>(&text)) {
+    return std::vector<scenario::Problem>{{path, 0, 0, "cannot read the hosts file: " + e->reason}};
+  }
+  return parse_hosts(std::get<std::string>(text), path, plan);
 }
 
 }  // namespace row::cli

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "row/transport/network_config.hpp"
+#include "option_checks.hpp"
 
 namespace row::cli {
 
@@ -16,11 +17,11 @@ void PlanOptions::add_to(CLI::App& cmd, bool scenario_positional) {
   }
   cmd.add_option("--vendor", vendor, "cyclonedds, fastdds, inproc or mixed (overrides the scenario)")
       ->check(CLI::IsMember({"cyclonedds", "fastdds", "inproc", "mixed"}));
-  cmd.add_option("--seed", seed, "seed (overrides the scenario)");
-  cmd.add_option("--vehicles", vehicles, "at most this many vehicles")->check(CLI::Range(1, 1000));
-  cmd.add_option("--flow", flow, "traffic flow, veh/h, of every traffic block")->check(CLI::Range(10.0, 5000.0));
-  cmd.add_option("--until", until, "run length, simulated s")->check(CLI::Range(0.1, 86400.0));
-  cmd.add_option("--domain", domain, "DDS domain id (overrides the scenario)")->check(CLI::Range(0, 232));
+  cmd.add_option("--seed", seed, "seed (overrides the scenario)")->transform(unsigned_decimal());
+  cmd.add_option("--vehicles", vehicles, "at most this many vehicles")->transform(integer_in(1, 1000));
+  cmd.add_option("--flow", flow, "traffic flow, veh/h, of every traffic block")->check(finite_in(10.0, 5000.0));
+  cmd.add_option("--until", until, "run length, simulated s")->check(finite_in(0.1, 86400.0));
+  cmd.add_option("--domain", domain, "DDS domain id (overrides the scenario)")->transform(integer_in(0, 232));
   cmd.add_option("--network", network,
                  "how participants reach other hosts: loopback (default), interface:NAME (multicast), "
                  "peers:ADDR,...@NAME (unicast), discovery-server:ADDR:PORT@NAME (Fast DDS); docs/deployment.md")

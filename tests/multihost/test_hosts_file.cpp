@@ -130,7 +130,7 @@ TEST(HostsFile, AnUnreadableFileIsAProblem) {
   auto r = load_hosts("/nonexistent/hosts.textproto", plan());
   ASSERT_TRUE(std::holds_alternative<std::vector<scenario::Problem>>(r));
   EXPECT_EQ(to_string(std::get<std::vector<scenario::Problem>>(r).at(0)),
-            "/nonexistent/hosts.textproto: cannot read the hosts file");
+            "/nonexistent/hosts.textproto: cannot read the hosts file: No such file or directory");
 }
 
 }  // namespace
