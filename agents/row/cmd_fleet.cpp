@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "fleet_run.hpp"
 #include "hosts_file.hpp"
+#include "option_checks.hpp"
 #include "plan_options.hpp"
 #include "row/core/strategy.hpp"
 #include "row/trace/trace.hpp"
@@ -20,9 +21,83 @@
 namespace row::cli {
 namespace {
 
-const char* outcome_of(const fleet::MergeTally& t) {
+/// @return the trace's file name when --trace is not given: `row-NAME-seedS-VENDOR.trace` in the working folder,
+/// every byte of the scenario's name that is not [A-Za-z0-9._-] written as '_' (a name is free text: "../x" or "a/b"
+/// must not put the trace in another folder), at most 200 bytes of it.
+std::string default_trace_name(const scenario::Plan& plan) {
+  std::string name = plan.name.substr(0, 200);
+  for (char& c : name) {
+    const bool keep = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' ||
+                      c == '_' || (c == '.' && &c != &name.front());
+    if (!keep) c = '_';
+  }
+  return "row-" + name + "-seed" + std::to_string(plan.seed) + "-" + plan.vendor + ".trace";
+}
+
+/// The outcome is what the states show: completed once they show the vehicle in its target lane; otherwise the
+/// last status the judge took.
+const char* outcome_of(const fleet::MergeTally& t, const std::optional<Time>& completed_at) {
+  if (completed_at) return to_string(MergePhase::completed);
   if (!t.last_status) return "no move";
   return to_string(t.last_status->phase);
+}
+
+/// What the judge did not take: statuses that contradict the motion, uncounted answers, foreign vehicle ids.
+void print_untaken(const scenario::Plan& plan, const fleet::RunJudge& judge, const FleetResult& r) {
+  constexpr std::size_t shown = 5;  // lines per list; a forger writes every step
+  auto more = [&](std::size_t n) {
+    if (n > shown) std::printf("  ... and %zu more\n", n - shown);
+  };
+  const auto& states = judge.contradicted_states();
+  if (!states.empty()) {
+    std::printf("\nStates that contradict the motion (not judged): %zu\n", states.size());
+    for (std::size_t i = 0; i < states.size() && i < shown; ++i) {
+      const auto& c = states[i];
+      std::printf("  at %.1f s: %s at %.1f m in lane %d, where its motion puts it at %.1f m\n",
+                  to_seconds(c.state.stamp), c.state.id.c_str(), c.state.position_m, c.state.lane, c.expected_m);
+    }
+    more(states.size());
+  }
+  const auto& claims = judge.contradicted();
+  if (!claims.empty()) {
+    std::printf("\nClaims that contradict the motion (not taken): %zu\n", claims.size());
+    for (std::size_t i = 0; i < claims.size() && i < shown; ++i) {
+      const auto& c = claims[i];
+      std::printf("  at %.1f s: %s %s (%s): %s\n", to_seconds(c.status.stamp), c.status.vehicle.c_str(),
+                  to_string(c.status.phase), to_string(c.status.reason), c.why.c_str());
+    }
+    more(claims.size());
+  }
+  const auto& answers = judge.tally().uncounted();
+  if (!answers.empty()) {
+    std::printf("\nAnswers not counted (from a vehicle not addressed, or to no request seen): %zu\n", answers.size());
+    for (std::size_t i = 0; i < answers.size() && i < shown; ++i) {
+      const auto& u = answers[i];
+      std::printf("  at %.1f s: %s from %s to %s's request %u, %s\n", to_seconds(u.answer.sent_at),
+                  to_string(u.answer.decision), u.answer.from.c_str(), u.answer.to.c_str(),
+                  static_cast<unsigned>(u.answer.request_id),
+                  u.addressee ? ("addressed to " + *u.addressee).c_str() : "a request never seen");
+    }
+    more(answers.size());
+  }
+  std::vector<VehicleId> foreign = r.foreign;  // lockstep: kept out of the steps; real time: the judge's
+  for (const auto& id : judge.foreign()) {
+    if (std::find(foreign.begin(), foreign.end(), id) == foreign.end()) foreign.push_back(id);
+  }
+  if (!foreign.empty()) {
+    std::string ids;
+    for (const auto& id : foreign) ids += (ids.empty() ? "" : ", ") + id;
+    std::printf("\nForeign participant/vehicle on domain %d (not in the scenario, not judged): %s\n", plan.domain_id,
+                ids.c_str());
+  }
+}
+
+/// Beside the summary of a run without DDS Security: what it trusts (docs/fleet.md).
+void print_trust(const scenario::Plan& plan, bool secure) {
+  if (secure || plan.vendor == "inproc") return;
+  std::printf("Trust: without --secure this run trusts every participant on domain %d: any of them can write as any "
+              "vehicle; DDS Security (--secure DIR, docs/security.md) is what stops forged vehicles and messages\n",
+              plan.domain_id);
 }
 
 void print_summary(const scenario::Plan& plan, const FleetResult& r, const fleet::RunJudge& judge) {
@@ -47,11 +122,13 @@ void print_summary(const scenario::Plan& plan, const FleetResult& r, const fleet
     if (v.setup.role != Role::merging) continue;
     const auto it = tally.tallies().find(v.setup.id);
     const fleet::MergeTally t = it == tally.tallies().end() ? fleet::MergeTally{} : it->second;
+    const auto completed_at = judge.completed_at(v.setup.id);
     char time[16] = "-";
-    if (t.completed_at) std::snprintf(time, sizeof time, "%.1f", to_seconds(*t.completed_at));
+    if (completed_at) std::snprintf(time, sizeof time, "%.1f", to_seconds(*completed_at));
     std::printf("  %-10s %-8s %-10s %8s %9u %10u %9u %10u %8u\n", v.setup.id.c_str(), to_string(v.setup.strategy),
-                outcome_of(t), time, t.requests, t.consents, t.rejects, t.unanswered, t.returns);
+                outcome_of(t, completed_at), time, t.requests, t.consents, t.rejects, t.unanswered, t.returns);
   }
+  print_untaken(plan, judge, r);
   std::printf("\nCollisions: %s\n", referee.collisions().empty() ? "none" : "");
   for (const auto& c : referee.collisions()) {
     std::printf("  at %.1f s: %s ran into %s; ", to_seconds(c.collision.at), c.collision.rear.c_str(),
@@ -128,15 +205,17 @@ std::vector<trace::TraceEvent> events_of(const fleet::RunJudge& judge, const Fle
     events.push_back({c.collision.at, "collision", c.collision.rear, c.collision.front, detail});
   }
   if (r.end != FleetResult::End::completed) events.push_back({Time{}, "run_ended_early", "", "", r.why});
-  for (const auto& line : r.vehicle_exits) events.push_back({Time{}, "vehicle_exit", "", "", line});
+  for (std::size_t i = 0; i < r.vehicle_exits.size(); ++i) {  // stamped with the run time the exit was seen at
+    const Time at = i < r.vehicle_exit_times.size() ? r.vehicle_exit_times[i] : Time{};
+    events.push_back({at, "vehicle_exit", "", "", r.vehicle_exits[i]});
+  }
   return events;
 }
 
 void print_trace_line(const std::string& path) {
-  const auto read = trace::read_trace(path);
-  if (const auto* t = std::get_if<trace::Trace>(&read)) {
-    std::printf("Trace: %s (%zu entries, digest %s)\n", path.c_str(), t->entries.size(),
-                trace::digest_hex(trace::trace_digest(*t)).c_str());
+  const auto read = trace::fingerprint_of_file(path);  // a stream: bounded memory however long the run
+  if (const auto* t = std::get_if<trace::TraceFingerprint>(&read)) {
+    std::printf("Trace: %s (%zu entries, digest %s)\n", path.c_str(), t->entries, trace::digest_hex(t->digest).c_str());
   } else {
     std::printf("Trace: %s is unreadable: %s\n", path.c_str(), to_string(std::get<trace::TraceError>(read)).c_str());
   }
@@ -176,17 +255,21 @@ void add_fleet(CLI::App& app, Context& context) {
                 "start no vehicle processes: they are started elsewhere (containers, other hosts) with `row vehicle`");
   cmd->add_option("--vendor-config", o->vendor_config, "a vendor XML file for the fleet's own participant");
   cmd->add_option("--trace", o->trace, "where to record the run (default: row-<scenario>-seed<seed>-<vendor>.trace)");
-  cmd->add_option("--startup-bound", o->startup_s, "every vehicle must join within this, wall s")->capture_default_str();
+  cmd->add_option("--startup-bound", o->startup_s, "every vehicle must join within this, wall s")
+      ->capture_default_str()
+      ->check(duration_s());
   cmd->add_option("--step-bound", o->step_s, "every vehicle must report a step within this, wall s")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(duration_s());
   cmd->add_option("--loss-bound", o->loss_s,
                   "a vehicle silent this long while others report is lost and the run goes on without it, wall s")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(duration_s());
   cmd->add_option("--spawn-interval", o->spawn_interval_s,
                   "lockstep: wall s between starting two vehicles of this host (0: all at once); large fleets join "
                   "faster a few at a time (docs/deployment.md)")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 60.0));
+      ->check(finite_in(0.0, 60.0));
   auto* hosts = cmd->add_option("--hosts", o->hosts,
                                  "a hosts file (idl/row/hosts.proto): one lockstep run split over several hosts, "
                                  "`row fleet --hosts FILE --part K` on host K (docs/deployment.md)");
@@ -194,10 +277,11 @@ void add_fleet(CLI::App& app, Context& context) {
                   "with --hosts: the part this host runs; part 0 also runs the clock master, the referee and the "
                   "recorder, every other part only its vehicles")
       ->needs(hosts)
-      ->capture_default_str();
+      ->capture_default_str()
+      ->transform(integer_in(0, 100000));
   cmd->footer("Exit codes: 0 the run completed without collision, 1 a collision happened, 3 a vehicle failed or "
-              "the fleet stalled, 4 interrupted, 5 the scenario's expectations were not met, 2 bad scenario or "
-              "set-up.");
+              "the fleet stalled, 4 interrupted, 5 the scenario's expectations were not met, 2 usage error (one "
+              "line), bad scenario or set-up (docs/fleet.md).");
   cmd->callback([o, &context] {
     const auto& stop = install_stop_handlers();
     context.exit_code = 2;
@@ -273,15 +357,14 @@ void add_fleet(CLI::App& app, Context& context) {
     }
 
     fleet::RunJudge judge(*plan);
-    const std::string trace_path = !o->trace.empty() ? o->trace
-                                                     : "row-" + plan->name + "-seed" + std::to_string(plan->seed) +
-                                                           "-" + plan->vendor + ".trace";
+    const std::string trace_path = !o->trace.empty() ? o->trace : default_trace_name(*plan);
     auto recorder = open_recorder(trace_path, *plan);
     if (!recorder) return;
     const FleetResult r = run_fleet(
         *plan, settings, stop,
         [&](fleet::Step k, const std::vector<Message>& messages) {
           for (const auto& m : messages) recorder->write(k, m);
+          recorder->flush();  // a fleet killed mid-run leaves a trace readable up to its last released step
           judge.add_step(k, messages);
         },
         [&](const fleet::LostVehicle& l) { judge.add_lost(l); });  // before the step it was lost in is judged
@@ -291,6 +374,7 @@ void add_fleet(CLI::App& app, Context& context) {
     print_summary(*plan, r, judge);
     const auto unmet = judge.unmet();
     print_expectations(*plan, unmet);
+    print_trust(*plan, o->plan.secure.has_value());
     recorder->write_events(events_of(judge, r, unmet));
     if (auto error = recorder->close()) std::fprintf(stderr, "row fleet: trace: %s\n", error->c_str());
     print_trace_line(trace_path);

@@ -3,6 +3,7 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "option_checks.hpp"
 #include "plan_options.hpp"
 #include "row/fleet/vehicle_runner.hpp"
 #include "signals.hpp"
@@ -17,25 +18,35 @@ void add_vehicle(CLI::App& app, Context& context) {
     std::string vendor_config;
     int wait_bound_ms = 10000;
     std::optional<std::int64_t> epoch_ns;
+    bool join = false;
     double segment_length_m = 0.0;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("vehicle", "Run one vehicle of a scenario as this process (row fleet starts these)");
   o->plan.add_to(*cmd, false);
   cmd->add_option("--id", o->id, "the vehicle's id in the scenario");
-  cmd->add_option("--index", o->index, "the vehicle's position in the scenario's vehicle list (instead of --id)");
+  cmd->add_option("--index", o->index, "the vehicle's position in the scenario's vehicle list (instead of --id)")
+      ->transform(unsigned_decimal());
   cmd->add_option("--vendor-config", o->vendor_config, "a vendor XML file of your own (default: loopback only)");
-  cmd->add_option("--wait-bound", o->wait_bound_ms, "longest wait for the clock, ms")->capture_default_str();
+  cmd->add_option("--wait-bound", o->wait_bound_ms,
+                  "longest wait for the clock, ms (at most 2 days: `row fleet` passes --step-bound + --loss-bound)")
+      ->capture_default_str()
+      ->transform(integer_in(1, 172800000));
   cmd->add_option("--epoch-ns", o->epoch_ns,
                   "real-time scenarios: the wall-clock instant (ns since 1970, CLOCK_REALTIME) of run time 0; "
-                  "default: now");
+                  "default: now")
+      ->transform(integer_in(0, INT64_MAX));
+  cmd->add_flag("--join", o->join,
+                "real-time scenarios: join as in lockstep first (hear every vehicle's initial state, report ready) and "
+                "start run time 0 at the fleet's tick 0; row fleet passes it (docs/fleet.md)")
+      ->excludes("--epoch-ns");
   cmd->add_option("--segment-length", o->segment_length_m,
                   "real-time scenarios: road-segment partitions of the vehicle_state topic, m (the vehicle reads only "
                   "its own and the adjacent segments; docs/transport.md); 0: off. The lockstep clock counts every "
                   "vehicle's samples and refuses it; a fleet's recorder and referee read the default partition and "
                   "then do not see this vehicle's state")
-      ->capture_default_str()->check(CLI::Range(0.0, 100000.0));
-  cmd->footer("Exit codes: 0 ok (a merging vehicle reached its target lane), 2 setup error, 3 clock lost, "
+      ->capture_default_str()->check(finite_in(0.0, 100000.0));
+  cmd->footer("Exit codes: 0 ok (a merging vehicle reached its target lane), 2 usage or setup error, 3 clock lost, "
               "4 interrupted, 10 merge not completed, 11 merge aborted.");
   cmd->callback([o, &context] {
     const auto& stop = install_stop_handlers();
@@ -87,6 +98,15 @@ void add_vehicle(CLI::App& app, Context& context) {
     fleet::VehicleExit result;
     if (plan->clock == scenario::ClockMode::realtime) {
       using namespace std::chrono;
+      if (o->join) {
+        result = runner.join_realtime(stop, why);
+        if (result != fleet::VehicleExit::ok) {
+          std::cerr << "row vehicle " << me.setup.id << ": " << to_string(result) << ": " << why << '\n';
+          context.exit_code = static_cast<int>(result);
+          return;
+        }
+      }
+      // Joined: run time 0 is the instant tick 0 arrived here (loopback delivers it to every vehicle within ms).
       const system_clock::time_point epoch{duration_cast<system_clock::duration>(
           nanoseconds{o->epoch_ns.value_or(duration_cast<nanoseconds>(system_clock::now().time_since_epoch()).count())})};
       fleet::RunClock clock;

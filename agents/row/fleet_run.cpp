@@ -5,11 +5,14 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <set>
 #include <thread>
 
 #include "children.hpp"
 #include "plan_options.hpp"
+#include "row/fleet/foreign_run.hpp"
+#include "row/fleet/vehicle_runner.hpp"
 #include "row/transport/transport.hpp"
 
 namespace row::cli {
@@ -30,16 +33,154 @@ void show_progress(fleet::Step done, fleet::Step last, const scenario::Plan& pla
   std::fflush(stderr);
 }
 
+/// Records a vehicle process that did not end well, seen at run time `at`.
+void note_exit(FleetResult& result, const ChildExit& e, Time at) {
+  result.vehicle_exits.push_back(e.describe());
+  result.vehicle_exit_times.push_back(std::max(Time{0}, at));
+}
+
+void print_join(std::size_t vehicles, double ready_s) {
+  // Progress, not a result: on stderr, so that a command's stdout holds only its result (`--json`).
+  std::fprintf(stderr, "Join: all %zu vehicles ready after %.2f s wall\n", vehicles, ready_s);
+}
+
+/// Another run on this run's domain (ForeignRunWatch): the run is refused (exit 2), naming the domain. The fleet
+/// writes one tick 0 as it leaves, so that the other run's fleet learns of it too (its vehicles, past tick 0,
+/// ignore it) even when this fleet's vehicles are ended before the other fleet has read anything of theirs.
+bool refuse_foreign(const fleet::ForeignRunWatch& watch, const scenario::Plan& plan, transport::Transport& t,
+                    FleetResult& result) {
+  if (!watch.sign()) return false;
+  t.publish(ClockTick{0, Time{0}, 0}, Time{0});
+  result.end = FleetResult::End::setup_error;
+  result.why = "domain " + std::to_string(plan.domain_id) + " is shared with another run (" + *watch.sign() +
+               "); give each run a domain of its own (--domain)";
+  return true;
+}
+
+/// @return whether `m` is a vehicle's initial state (stamp 0: "step -1").
+bool initial_state(const Message& m, const scenario::Plan& plan) {
+  return std::holds_alternative<VehicleState>(m) && fleet::written_in_step(m, plan.step) == -1;
+}
+
+std::set<VehicleId> ids_of(const scenario::Plan& plan) {
+  std::set<VehicleId> ids;
+  for (const auto& v : plan.vehicles) ids.insert(v.setup.id);
+  return ids;
+}
+
+/// Real time, before the clock starts: the lockstep join (docs/fleet.md). Waits until every vehicle has reported
+/// ready (it holds every other's initial state), within the start-up bound, then writes tick 0: run time 0 is now.
+/// The initial states read meanwhile go to `initial`. @return the epoch, or std::nullopt with `result` saying why.
+std::optional<std::chrono::system_clock::time_point> await_realtime_join(
+    const scenario::Plan& plan, const FleetSettings& settings, const std::atomic<bool>& stop, transport::Transport& t,
+    Children& children, fleet::ForeignRunWatch& watch, std::vector<Message>& initial, FleetResult& result,
+    Clock::time_point started) {
+  const std::set<VehicleId> ids = ids_of(plan);
+  std::set<VehicleId> ready;
+  std::vector<transport::Incoming> in;
+  while (ready.size() < ids.size()) {
+    if (stop.load()) {
+      result.end = FleetResult::End::interrupted;
+      result.why = "interrupted";
+      return std::nullopt;
+    }
+    t.wait_for(std::chrono::milliseconds{20});
+    in.clear();
+    t.drain(Time{0}, in);
+    for (const auto& item : in) {
+      const auto* m = std::get_if<Message>(&item);
+      if (!m) continue;
+      if (const auto* r = std::get_if<StepReport>(m)) {
+        watch.on_report(*r);
+        if (r->step == fleet::ready_report && ids.count(r->vehicle) > 0) ready.insert(r->vehicle);
+      } else if (const auto* tick = std::get_if<ClockTick>(m)) {
+        watch.on_tick(*tick);
+      } else {
+        initial.push_back(*m);
+      }
+    }
+    if (refuse_foreign(watch, plan, t, result)) return std::nullopt;
+    for (const auto& e : children.poll()) {
+      result.end = FleetResult::End::vehicle_failed;
+      result.why = "vehicle " + e.describe() + " before the end of the run";
+      note_exit(result, e, Time{0});
+    }
+    if (result.end != FleetResult::End::completed) return std::nullopt;
+    if (Clock::now() - started > settings.startup_bound) {
+      std::vector<VehicleId> missing;
+      for (const auto& id : ids) {
+        if (ready.count(id) == 0) missing.push_back(id);
+      }
+      result.end = FleetResult::End::stalled;
+      result.why = "start-up: not ready within " + std::to_string(settings.startup_bound.count()) + " ms from " +
+                   join(missing);
+      return std::nullopt;
+    }
+  }
+  t.publish(ClockTick{0, Time{0}, 0}, Time{0});
+  const auto epoch = std::chrono::system_clock::now();
+  watch.started();
+  result.ready_s = std::chrono::duration<double>(Clock::now() - started).count();
+  print_join(ids.size(), *result.ready_s);
+  return epoch;
+}
+
+/// Real time has no step reports: a vehicle is alive while its states arrive. One whose states have been missing
+/// for the loss bound while others' came (stopped, frozen, cut off) is lost, as a silent one in lockstep; when
+/// nobody's come (the fleet itself, or the whole host, stalled) nobody is.
+class RealtimeLiveness {
+ public:
+  explicit RealtimeLiveness(const scenario::Plan& plan) {
+    for (const auto& id : ids_of(plan)) last_heard_[id] = Time{0};
+  }
+  void heard(const Message& m, Time now) {
+    if (const auto* s = std::get_if<VehicleState>(&m); s && last_heard_.count(s->id) > 0) last_heard_[s->id] = now;
+  }
+  /// The vehicle is no longer watched (it exited, or was lost).
+  void forget(const VehicleId& id) { last_heard_.erase(id); }
+  /// @return the vehicles last heard more than `bound` before the most recently heard one; they are forgotten.
+  std::vector<VehicleId> silent(std::chrono::milliseconds bound) {
+    Time newest{0};
+    for (const auto& [id, at] : last_heard_) newest = std::max(newest, at);
+    std::vector<VehicleId> out;
+    for (auto it = last_heard_.begin(); it != last_heard_.end();) {
+      if (newest - it->second > bound) {
+        out.push_back(it->first);
+        it = last_heard_.erase(it);
+      } else {
+        ++it;
+      }
+    }
+    return out;
+  }
+
+ private:
+  std::map<VehicleId, Time> last_heard_;
+};
+
 // Real time: no clock master. Step k is released once the wall clock is two steps and a grace period past it,
 // with whatever arrived; the run ends a second after its last step.
 void run_realtime_observer(const scenario::Plan& plan, const FleetSettings& settings, const std::atomic<bool>& stop,
-                           transport::Transport& t, Children& children,
-                           std::chrono::system_clock::time_point epoch, const fleet::StepSink& on_step,
-                           const LossSink& on_lost, FleetResult& result) {
+                           transport::Transport& t, Children& children, fleet::ForeignRunWatch& watch,
+                           std::chrono::system_clock::time_point epoch, const std::vector<Message>& initial,
+                           const fleet::StepSink& on_step, const LossSink& on_lost, FleetResult& result) {
   using std::chrono::system_clock;
   const fleet::Step last = plan.until / plan.step;
   const auto grace = std::chrono::milliseconds{200};
   fleet::StepInbox inbox(plan.step);
+  for (const auto& m : initial) inbox.add(m);
+  RealtimeLiveness liveness(plan);
+  // A joining vehicle writes its initial state until it hears tick 0, so copies land shortly after the start; one
+  // that comes a loss bound later (a vehicle that had not heard the start for that long would be lost anyway) is
+  // another run's. Copies before that are ours, and dropped once step -1 is released.
+  const auto late_initial = settings.loss_bound;
+  std::set<VehicleId> lost;
+  auto lose = [&](const VehicleId& id, fleet::Step step, const std::string& why) {
+    if (!lost.insert(id).second) return;
+    liveness.forget(id);
+    if (on_lost) on_lost({id, step, why});
+    result.lost.push_back({id, step, why});
+  };
   std::vector<transport::Incoming> in;
   fleet::Step next = -1;
   while (next < last) {
@@ -53,35 +194,59 @@ void run_realtime_observer(const scenario::Plan& plan, const FleetSettings& sett
     in.clear();
     t.drain(run_time, in);
     for (const auto& item : in) {
-      if (const auto* m = std::get_if<Message>(&item)) inbox.add(*m);
+      const auto* m = std::get_if<Message>(&item);
+      if (!m) continue;
+      if (const auto* r = std::get_if<StepReport>(m)) {
+        watch.on_report(*r);
+      } else if (const auto* tick = std::get_if<ClockTick>(m)) {
+        watch.on_tick(*tick);
+      } else if (initial_state(*m, plan) && next >= 0) {  // step -1 is recorded: a copy, or another run's
+        if (run_time > late_initial) watch.on_late_initial_state(sender_of(*m));
+      } else if (lost.count(sender_of(*m)) == 0) {  // nothing of a lost vehicle is part of the run
+        liveness.heard(*m, run_time);
+        inbox.add(*m);
+      }
+    }
+    if (refuse_foreign(watch, plan, t, result)) return;
+    for (const auto& id : liveness.silent(settings.loss_bound)) {
+      lose(id, std::max<fleet::Step>(next, 0), "no state within " + std::to_string(settings.loss_bound.count()) + " ms");
+      children.kill_one(id);  // ours and stopped or frozen: it must not come back into the run it left
     }
     while (next < last && run_time > fleet::step_time(next + 2, plan.step) + grace) {
       on_step(next, inbox.take(next));
       result.steps = ++next;
     }
     for (const auto& e : children.poll()) {
+      liveness.forget(e.name);
       if (e.code == 0 || e.code == 10 || e.code == 11) continue;
-      if (e.signal != 0 && next >= 0) {  // killed mid-run: lost; in real time the others just stop hearing it
-        if (on_lost) on_lost({e.name, next, "exited: " + e.describe()});
-        result.lost.push_back({e.name, next, "exited: " + e.describe()});
-        result.vehicle_exits.push_back(e.describe());
+      if (e.signal != 0) {  // killed after the join: lost; in real time the others just stop hearing it
+        lose(e.name, std::max<fleet::Step>(next, 0), "exited: " + e.describe());
+        note_exit(result, e, run_time);
         continue;
       }
       result.end = FleetResult::End::vehicle_failed;
       result.why = "vehicle " + e.describe() + " before the end of the run";
-      result.vehicle_exits.push_back(e.describe());
+      note_exit(result, e, run_time);
       return;
     }
     if (settings.progress) show_progress(next - 1, last, plan);
   }
 }
 
+// How long a vehicle waits for the clock: a step may take the step bound plus the loss bound (the clock waits for a
+// silent vehicle), the join the fleet's start-up bound; the fleet's own bounds end a stalled run before this.
+std::chrono::milliseconds vehicle_wait_bound(const FleetSettings& settings) {
+  return std::max(settings.step_bound + settings.loss_bound, settings.startup_bound);
+}
+
 // The command line of vehicle i: `row vehicle --index=i` with the fleet's scenario flags.
-std::vector<std::string> vehicle_argv(const FleetSettings& settings, std::size_t i, long long epoch_ns) {
+// Real time: `--join`, run time 0 is the fleet's tick 0 after the join; lockstep ignores the epoch.
+std::vector<std::string> vehicle_argv(const FleetSettings& settings, std::size_t i, bool realtime, long long epoch_ns) {
   std::vector<std::string> argv{settings.self_exe, "vehicle", "--index=" + std::to_string(i),
-                                // A tick may wait for the loss bound (a silent vehicle) on top of the step bound.
-                                "--wait-bound=" + std::to_string((settings.step_bound + settings.loss_bound).count()),
-                                "--epoch-ns=" + std::to_string(epoch_ns)};
+                                // A tick may wait for the loss bound (a silent vehicle) on top of the step bound;
+                                // the join may take as long as the fleet's start-up bound.
+                                "--wait-bound=" + std::to_string(vehicle_wait_bound(settings).count()),
+                                realtime ? std::string{"--join"} : "--epoch-ns=" + std::to_string(epoch_ns)};
   argv.insert(argv.end(), settings.vehicle_args.begin(), settings.vehicle_args.end());
   return argv;
 }
@@ -109,7 +274,9 @@ class Spawner {
     while (next_ < plan_.vehicles.size() && (!paced_ || Clock::now() >= due_)) {
       const std::size_t i = next_++;
       skip();
-      if (auto error = children_.spawn(plan_.vehicles[i].setup.id, vehicle_argv(settings_, i, epoch_ns_))) {
+      if (auto error = children_.spawn(plan_.vehicles[i].setup.id,
+                                         vehicle_argv(settings_, i, plan_.clock == scenario::ClockMode::realtime,
+                                                      epoch_ns_))) {
         return error;
       }
       due_ = Clock::now() + settings_.spawn_interval;
@@ -236,6 +403,7 @@ FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings,
   for (const auto& v : plan.vehicles) ids.push_back(v.setup.id);
   fleet::ClockMaster master(ids, plan.step, last);
   fleet::StepObserver observer(plan.step);
+  fleet::ForeignIds foreign(plan);
   // A vehicle the run goes on without, from step l.step on: the clock waits for it no more, and none of its samples
   // from that step on is part of the run (they are counted in no step's total).
   auto lose = [&](fleet::LostVehicle l) {
@@ -250,10 +418,10 @@ FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings,
   };
 
   Children children;
-  // Real time: run time 0 is two seconds from now, on the wall clock every process reads.
-  const auto epoch = std::chrono::system_clock::now() + std::chrono::seconds{2};
+  // Lockstep ignores the epoch, and real time starts at the fleet's tick 0 after the join (--join).
   const auto epoch_ns =
-      std::chrono::duration_cast<std::chrono::nanoseconds>(epoch.time_since_epoch()).count();
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
+          .count();
   Spawner spawner(plan, settings, epoch_ns, children);
   if (auto error = spawner.start_due()) {
     result.end = FleetResult::End::setup_error;
@@ -264,7 +432,13 @@ FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings,
 
   std::vector<transport::Incoming> in;
   const bool lockstep = plan.clock == scenario::ClockMode::lockstep;
-  if (!lockstep) run_realtime_observer(plan, settings, stop, t, children, epoch, on_step, on_lost, result);
+  fleet::ForeignRunWatch watch(ids_of(plan));
+  if (!lockstep) {
+    std::vector<Message> initial;
+    if (const auto epoch = await_realtime_join(plan, settings, stop, t, children, watch, initial, result, started)) {
+      run_realtime_observer(plan, settings, stop, t, children, watch, *epoch, initial, on_step, on_lost, result);
+    }
+  }
   auto last_progress = Clock::now();
   auto awaited_since = Clock::now();
   fleet::Step awaited = master.awaited();
@@ -287,11 +461,19 @@ FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings,
       const auto* m = std::get_if<Message>(&item);
       if (!m) continue;
       if (const auto* r = std::get_if<StepReport>(m)) {
+        watch.on_report(*r);
         master.on_report(*r);
-      } else if (!std::holds_alternative<ClockTick>(*m)) {
+      } else if (const auto* tick = std::get_if<ClockTick>(m)) {
+        watch.on_tick(*tick);
+      } else if (foreign.foreign(*m)) {
+        result.foreign = foreign.ids();  // counted in no step: filed, it would complete a step early
+      } else if (initial_state(*m, plan) && master.awaited() >= 0) {  // tick 0 waited for every initial state
+        watch.on_late_initial_state(sender_of(*m));
+      } else {
         observer.add(*m);
       }
     }
+    if (refuse_foreign(watch, plan, t, result)) break;
     observer.release(master, [&](fleet::Step k, const std::vector<Message>& messages) {
       on_step(k, messages);
       result.steps = k + 1;
@@ -308,8 +490,8 @@ FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings,
       t.publish(*tick, now);
       if (tick->step == 0) {  // every vehicle has heard every other's initial state: discovery is over
         result.ready_s = std::chrono::duration<double>(Clock::now() - started).count();
-        std::printf("Join: all %zu vehicles ready after %.2f s wall\n", ids.size(), *result.ready_s);
-        std::fflush(stdout);
+        watch.started();
+        print_join(ids.size(), *result.ready_s);
       }
     }
     if (master.awaited() != awaited) {
@@ -339,12 +521,12 @@ FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings,
     for (const auto& e : children.poll()) {  // a vehicle leaves only after the closing tick: any exit now is early
       if (awaited >= 0 && master.vehicles().count(e.name) > 0 && master.vehicles().size() > 1) {
         lose({e.name, awaited, "exited: " + e.describe()});  // crashed or killed mid-run: lost, the others go on
-        result.vehicle_exits.push_back(e.describe());
+        note_exit(result, e, fleet::step_time(awaited, plan.step));
         continue;
       }
       result.end = FleetResult::End::vehicle_failed;
       result.why = "vehicle " + e.describe() + " before the end of the run";
-      result.vehicle_exits.push_back(e.describe());
+      note_exit(result, e, fleet::step_time(std::max<fleet::Step>(awaited, 0), plan.step));
     }
     if (result.end != FleetResult::End::completed) break;
     if (settings.progress && Clock::now() - last_progress > std::chrono::milliseconds{250}) {
@@ -367,7 +549,7 @@ FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings,
     // Exit codes 10/11 say how a merging vehicle's lane change ended: the summary reports that, not a failure.
     if (e.code == 0 || e.code == 10 || e.code == 11) continue;
     if (result.end != FleetResult::End::completed && e.signal == SIGKILL) continue;  // we ended it
-    result.vehicle_exits.push_back(e.describe());
+    note_exit(result, e, fleet::step_time(result.steps, plan.step));  // seen after the run's last released step
   }
   return finish(result);
 }

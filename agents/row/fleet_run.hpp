@@ -42,9 +42,15 @@ struct FleetResult {
   enum class End { completed, vehicle_failed, stalled, interrupted, setup_error } end = End::completed;
   std::string why;                         ///< for every end but completed
   std::vector<std::string> vehicle_exits;  ///< one line per vehicle process that did not exit 0
+  /// The run time at which each of vehicle_exits was seen (same order; run_part leaves it empty): lockstep, the
+  /// time of the step the clock waited for; real time, the wall clock's run time; after the run, its end.
+  std::vector<Time> vehicle_exit_times;
   std::vector<fleet::LostVehicle> lost;    ///< vehicles the run went on without
   fleet::Step steps = 0;                   ///< steps completed
   std::optional<double> ready_s;           ///< lockstep: wall s from the start until every vehicle was ready
+  /// Lockstep: the vehicle ids heard that the scenario does not have (fleet::ForeignIds); their samples are no part
+  /// of any step (they are counted in no step's total). Real time hands them to the steps (RunJudge names them).
+  std::vector<VehicleId> foreign;
   double wall_s = 0.0;
 };
 

@@ -40,22 +40,25 @@ std::size_t StepObserver::release(const ClockMaster& master,
 void RunTally::add_step(const std::vector<Message>& messages) {
   for (const auto& m : messages) {
     if (const auto* r = std::get_if<MergeRequest>(&m)) {
-      if (answered_.emplace(std::make_pair(r->from, r->request_id), false).second) ++tallies_[r->from].requests;
+      if (asked_.emplace(std::make_pair(r->from, r->request_id), Asked{r->to}).second) ++tallies_[r->from].requests;
     } else if (const auto* a = std::get_if<MergeResponse>(&m)) {
-      auto it = answered_.find({a->to, a->request_id});
-      if (it == answered_.end() || it->second) continue;  // unknown or a repeated answer
-      it->second = true;
+      auto it = asked_.find({a->to, a->request_id});
+      if (it == asked_.end() || it->second.to != a->from) {
+        uncounted_.push_back({*a, it == asked_.end() ? std::nullopt : std::optional<VehicleId>(it->second.to)});
+        continue;
+      }
+      if (it->second.answered) continue;  // a repeated answer
+      it->second.answered = true;
       ++(a->decision == Decision::consent ? tallies_[a->to].consents : tallies_[a->to].rejects);
     } else if (const auto* s = std::get_if<MergeStatus>(&m)) {
       auto& t = tallies_[s->vehicle];
       t.last_status = *s;
       if (s->phase == MergePhase::returned) ++t.returns;
-      if (s->phase == MergePhase::completed) t.completed_at = s->stamp;
     }
   }
   for (auto& [id, t] : tallies_) {
     std::uint32_t unanswered = 0;
-    for (const auto& [key, answered] : answered_) unanswered += key.first == id && !answered;
+    for (const auto& [key, asked] : asked_) unanswered += key.first == id && !asked.answered;
     t.unanswered = unanswered;
   }
 }

@@ -42,6 +42,7 @@ LockstepVehicle::LockstepVehicle(const scenario::Plan& plan, std::size_t index, 
   if (plan.channel_faults.any()) {
     channel_.emplace(plan.channel_faults, scenario::channel_seed(plan.vehicles[index].seed), plan.step);
   }
+  for (const auto& v : plan.vehicles) scenario_ids_.insert(v.setup.id);
 }
 
 void LockstepVehicle::hear(Step k, Time now, std::vector<Message> arrived, std::vector<Message>& inbox) {
@@ -111,6 +112,9 @@ bool LockstepVehicle::pump(const std::atomic<bool>& stop) {
     }
     if (std::holds_alternative<StepReport>(m)) continue;
     if (sender_of(m) == plan_.vehicles[index_].setup.id) continue;  // our own, should a vendor echo it
+    // Lockstep is a run of the scenario's vehicles: a sample in another name is counted in no step's total, and
+    // filed it would complete a step before all of it came (docs/fleet.md, "What a run without --secure trusts").
+    if (scenario_ids_.count(sender_of(m)) == 0) continue;
     inbox_.add(m);
   }
   return true;
@@ -187,10 +191,39 @@ VehicleExit LockstepVehicle::outcome() const {
   return VehicleExit::ok;
 }
 
+VehicleExit LockstepVehicle::join_realtime(const std::atomic<bool>& stop, std::string& why) {
+  const std::size_t others = plan_.vehicles.size() - 1;
+  const VehicleId& self = plan_.vehicles[index_].setup.id;
+  const auto republish = std::chrono::milliseconds{100};
+  bool ready = false;
+  auto deadline = Clock::now() + options_.wait_bound;
+  auto next_state = Clock::now();
+  while (!latest_tick_) {  // the fleet's tick 0: every vehicle is ready
+    if (Clock::now() >= next_state) {  // the same sample each time: receivers keep one copy (StepInbox)
+      transport_.publish(vehicle_.state(), Time{0});
+      next_state = Clock::now() + republish;
+    }
+    if (!pump(stop)) return VehicleExit::interrupted;
+    if (!ready && inbox_.count(-1) >= others) {
+      transport_.publish(StepReport{self, ready_report, 0}, Time{0});
+      ready = true;
+      deadline = Clock::now() + options_.wait_bound;
+    }
+    if (Clock::now() > deadline) {
+      why = ready ? "no start of the run (tick 0) within " + std::to_string(options_.wait_bound.count()) + " ms"
+                  : "heard " + std::to_string(inbox_.count(-1)) + " of " + std::to_string(others) +
+                        " vehicles at start-up";
+      return VehicleExit::clock_lost;
+    }
+  }
+  joined_ = true;
+  return VehicleExit::ok;
+}
+
 VehicleExit LockstepVehicle::run_realtime(const std::atomic<bool>& stop, const RunClock& clock, std::string& why) {
   const Step last = plan_.until / plan_.step;
   Step k = std::max<Step>(0, clock.now() / plan_.step);  // a late starter joins at the current step
-  publish(vehicle_.state(), step_time(k, plan_.step));
+  if (!joined_) publish(vehicle_.state(), step_time(k, plan_.step));  // joined: every peer has it already
   for (; k < last; ++k) {
     const Time now = step_time(k, plan_.step);
     clock.sleep_until(now);
@@ -204,7 +237,8 @@ VehicleExit LockstepVehicle::run_realtime(const std::atomic<bool>& stop, const R
           if (auto it = perceived_.find(event->peer); it != perceived_.end()) it->second.lost = true;
         }
       } else if (const Message& m = std::get<Message>(item);
-                 sender_of(m) != plan_.vehicles[index_].setup.id && written_in_step(m, plan_.step)) {
+                 !std::holds_alternative<ClockTick>(m) && sender_of(m) != plan_.vehicles[index_].setup.id &&
+                 written_in_step(m, plan_.step)) {
         inbox_.add(m);
       }
     }

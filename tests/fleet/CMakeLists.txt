@@ -3,6 +3,7 @@ row_add_test(test_clock_master test_clock_master.cpp LIBS row::fleet)
 row_add_test(test_inproc_run test_inproc_run.cpp LIBS row::fleet)
 row_add_test(test_step_observer test_step_observer.cpp LIBS row::fleet)
 row_add_test(test_run_judge test_run_judge.cpp LIBS row::fleet)
+row_add_test(test_foreign_run test_foreign_run.cpp LIBS row::fleet)
 
 # Fleets of processes over DDS, once per vendor (and mixed), each in a network namespace and domain of its own.
 add_executable(test_fleet_processes test_fleet_processes.cpp)
@@ -17,7 +18,14 @@ function(row_add_fleet_test vendor domain)
                        RESOURCE_LOCK dds)
 endfunction()
 if(ROW_WITH_CYCLONEDDS)
-  row_add_fleet_test(cyclonedds 71 --gtest_filter=-*OneHundredSteps*)
+  row_add_fleet_test(cyclonedds 71 --gtest_filter=-*OneHundredSteps*:FleetLifecycle.*)
+  # Issue 19: fleets killed, vehicles stopped, two fleets on one domain (a domain of their own).
+  add_test(NAME fleet_lifecycle.cyclonedds
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/netns-run $<TARGET_FILE:test_fleet_processes>
+                   --row=$<TARGET_FILE:row> --vendor=cyclonedds --domain=180
+                   --scenarios=${PROJECT_SOURCE_DIR}/scenarios --gtest_filter=FleetLifecycle.*)
+  set_tests_properties(fleet_lifecycle.cyclonedds PROPERTIES LABELS "transport;fleet;cyclonedds" TIMEOUT 400
+                       RESOURCE_LOCK dds)
 endif()
 if(ROW_WITH_FASTDDS)
   row_add_fleet_test(fastdds 72 --gtest_filter=*OneHundredSteps*)

@@ -20,3 +20,26 @@ endif()
 if(ROW_WITH_FASTDDS)
   row_add_security(fastdds fastdds 122)
 endif()
+
+# A hostile participant on a fleet's domain (issue 19, docs/fleet.md "What a run without --secure trusts"): the
+# fleet's summary takes none of its claims without --secure, and with --secure none of them gets in. Domain ids
+# 185-186.
+add_executable(hostile_probe hostile_probe.cpp)
+target_link_libraries(hostile_probe PRIVATE row::transport)
+row_set_warnings(hostile_probe)
+add_executable(test_hostile test_hostile.cpp)
+target_link_libraries(test_hostile PRIVATE GTest::gtest)
+row_set_warnings(test_hostile)
+function(row_add_hostile vendor domain)
+  add_test(NAME security_hostile.${vendor}
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/netns-run $<TARGET_FILE:test_hostile> --vendor=${vendor}
+                   --domain=${domain} --probe=$<TARGET_FILE:hostile_probe> --row=$<TARGET_FILE:row>)
+  set_tests_properties(security_hostile.${vendor} PROPERTIES LABELS "security;${vendor}" TIMEOUT 400
+                       RESOURCE_LOCK dds)
+endfunction()
+if(ROW_WITH_CYCLONEDDS)
+  row_add_hostile(cyclonedds 185)
+endif()
+if(ROW_WITH_FASTDDS)
+  row_add_hostile(fastdds 186)
+endif()

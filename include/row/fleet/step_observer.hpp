@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <map>
+#include <optional>
 #include <vector>
 
 #include "row/fleet/clock_master.hpp"
@@ -40,26 +41,40 @@ class StepObserver {
   bool dropped(const Message& m) const;
 };
 
-/// What one merging vehicle did, from the messages on the wire.
+/// What one merging vehicle negotiated, from the messages on the wire. Whether and when it completed its lane change
+/// is what its states show (RunJudge::completed_at), never what a status claims.
 struct MergeTally {
   std::uint32_t requests = 0;
-  std::uint32_t consents = 0;
-  std::uint32_t rejects = 0;
+  std::uint32_t consents = 0;    ///< explicit consents from the vehicle each request was addressed to
+  std::uint32_t rejects = 0;     ///< explicit rejects from the vehicle each request was addressed to
   std::uint32_t unanswered = 0;  ///< requests that got no explicit answer (acquiesced or timed out unsafe)
   std::uint32_t returns = 0;
   std::optional<MergeStatus> last_status;
-  std::optional<Time> completed_at;
 };
 
-/// Tallies the negotiations and outcomes of every merging vehicle from the steps of a run.
+/// An answer the tally did not count: from a vehicle the request was not addressed to, or to no request seen.
+struct UncountedAnswer {
+  MergeResponse answer;
+  std::optional<VehicleId> addressee;  ///< the `to` of the request it answers; nullopt: no such request was seen
+};
+
+/// Tallies the negotiations of every merging vehicle from the steps of a run. A consent or reject counts only when it
+/// comes from the vehicle the request was addressed to (the request's `to`) and answers a request that was seen,
+/// once per request; every other answer is listed in uncounted().
 class RunTally {
  public:
   void add_step(const std::vector<Message>& messages);
   const std::map<VehicleId, MergeTally>& tallies() const noexcept { return tallies_; }
+  const std::vector<UncountedAnswer>& uncounted() const noexcept { return uncounted_; }
 
  private:
+  struct Asked {
+    VehicleId to;           ///< the addressee
+    bool answered = false;  ///< an explicit answer from it was seen
+  };
   std::map<VehicleId, MergeTally> tallies_;
-  std::map<std::pair<VehicleId, RequestId>, bool> answered_;  // explicit answer seen
+  std::map<std::pair<VehicleId, RequestId>, Asked> asked_;  // (requester, request id) -> addressee
+  std::vector<UncountedAnswer> uncounted_;
 };
 
 }  // namespace row::fleet

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,15 @@ class LockstepVehicle {
   /// clock master, no waiting for peers). Messages are stamped with the step's time, as in lockstep.
   VehicleExit run_realtime(const std::atomic<bool>& stop, const RunClock& clock, std::string& why);
 
+  /// @brief Real time under a fleet (`row vehicle --join`): the lockstep join before the clock starts. Writes the
+  /// initial state (stamp 0) every 100 ms (real-time state readers are best effort and get no history), reports
+  /// ready (StepReport{step: ready_report}) once it holds the initial state of every other vehicle, and returns
+  /// when the fleet's tick 0 arrives: run time 0 is then, and every vehicle has heard every other before any
+  /// decides anything. Each wait is bounded by the wait bound.
+  /// @return ok (joined: call run_realtime with a clock whose 0 is now), clock_lost (why says which wait ran out)
+  ///         or interrupted.
+  VehicleExit join_realtime(const std::atomic<bool>& stop, std::string& why);
+
   const Vehicle& vehicle() const noexcept { return vehicle_; }
 
  private:
@@ -83,8 +93,10 @@ class LockstepVehicle {
   Perception perceived_;
   std::optional<ClockTick> latest_tick_;
   std::uint32_t written_ = 0;  // samples written in the current step
+  bool joined_ = false;        // join_realtime completed: every peer holds the initial state
   std::vector<transport::Incoming> scratch_;
   std::optional<transport::FaultyChannel> channel_;  // the scenario's channel faults, at this vehicle's seam
+  std::set<VehicleId> scenario_ids_;  // lockstep counts only their samples (a foreign one would complete a step early)
 };
 
 }  // namespace row::fleet
