@@ -18,6 +18,7 @@
 #include "children.hpp"
 #include "commands.hpp"
 #include "fleet_run.hpp"
+#include "option_checks.hpp"
 #include "plan_options.hpp"
 #include "signals.hpp"
 
@@ -241,26 +242,32 @@ void add_bench(CLI::App& app, Context& context) {
   CLI::App* l = cmd->add_subcommand("latency", "Negotiation round trip (two vehicle processes) against a raw "
                                                "ping-pong of the same vendor, under background vehicles");
   l->add_option("--vendor", lat->vendor, "cyclonedds or fastdds")->check(CLI::IsMember({"cyclonedds", "fastdds"}));
-  l->add_option("--samples", lat->samples, "round trips of each kind")->capture_default_str()->check(CLI::Range(1, 1000000));
+  l->add_option("--samples", lat->samples, "round trips of each kind")->capture_default_str()->transform(integer_in(1, 1000000));
   l->add_option("--background", lat->background, "vehicle processes publishing state at 20 Hz meanwhile")
-      ->capture_default_str()->check(CLI::Range(0, 200));
+      ->capture_default_str()->transform(integer_in(0, 200));
   l->add_option("--domain", lat->domain, "DDS domain id of the negotiation; the raw pair uses the next one")
-      ->capture_default_str()->check(CLI::Range(0, 231));
-  l->add_option("--limit", lat->limit_s, "end the measurement after this many wall seconds")->capture_default_str();
+      ->capture_default_str()->transform(integer_in(0, 231));
+  l->add_option("--limit", lat->limit_s, "end the measurement after this many wall seconds")
+      ->capture_default_str()
+      ->check(duration_s());
   l->add_flag("--json", *json, "one JSON object instead of the table");
   l->callback([lat, json, &context] { context.exit_code = latency(*lat, *json, install_stop_handlers()); });
 
   auto sc = std::make_shared<bench::ScaleOptions>();
   CLI::App* s = cmd->add_subcommand("scale", "N vehicle processes at 20 Hz: discovery, memory, CPU, state age");
   s->add_option("--vendor", sc->vendor, "cyclonedds or fastdds")->check(CLI::IsMember({"cyclonedds", "fastdds"}));
-  s->add_option("--vehicles", sc->vehicles, "vehicle processes")->capture_default_str()->check(CLI::Range(2, 500));
-  s->add_option("--domain", sc->domain, "DDS domain id")->capture_default_str()->check(CLI::Range(0, 232));
-  s->add_option("--window", sc->window_s, "measurement window after discovery, s")->capture_default_str();
-  s->add_option("--discovery-bound", sc->discovery_bound_s, "longest wait for discovery, s")->capture_default_str();
+  s->add_option("--vehicles", sc->vehicles, "vehicle processes")->capture_default_str()->transform(integer_in(2, 500));
+  s->add_option("--domain", sc->domain, "DDS domain id")->capture_default_str()->transform(integer_in(0, 232));
+  s->add_option("--window", sc->window_s, "measurement window after discovery, s")
+      ->capture_default_str()
+      ->check(duration_s());
+  s->add_option("--discovery-bound", sc->discovery_bound_s, "longest wait for discovery, s")
+      ->capture_default_str()
+      ->check(duration_s());
   s->add_option("--segment-length", sc->segment_length_m,
                 "road-segment partitions of vehicle_state, m (each vehicle reads its own and the adjacent segments; "
                 "200 is a realistic choice); 0: off, every vehicle reads every other")
-      ->capture_default_str()->check(CLI::Range(0.0, 100000.0));
+      ->capture_default_str()->check(finite_in(0.0, 100000.0));
   s->add_flag("--json", *json, "one JSON object instead of the table");
   s->footer("Exit codes: 0 measured, 4 measured but not every vehicle heard every other, 3 failed, 2 bad options.");
   s->callback([sc, json, &context] { context.exit_code = scale(*sc, *json, install_stop_handlers()); });
@@ -268,9 +275,9 @@ void add_bench(CLI::App& app, Context& context) {
   auto ls = std::make_shared<LockstepOptions>();
   CLI::App* k = cmd->add_subcommand("lockstep", "Simulated seconds per wall second of a lockstep fleet (row fleet)");
   k->add_option("--vendor", ls->vendor, "cyclonedds or fastdds")->check(CLI::IsMember({"cyclonedds", "fastdds"}));
-  k->add_option("--vehicles", ls->vehicles, "vehicles of the built-in scene")->capture_default_str()->check(CLI::Range(1, 200));
-  k->add_option("--until", ls->until_s, "simulated seconds")->capture_default_str()->check(CLI::Range(1.0, 3600.0));
-  k->add_option("--domain", ls->domain, "DDS domain id")->capture_default_str()->check(CLI::Range(0, 232));
+  k->add_option("--vehicles", ls->vehicles, "vehicles of the built-in scene")->capture_default_str()->transform(integer_in(1, 200));
+  k->add_option("--until", ls->until_s, "simulated seconds")->capture_default_str()->check(finite_in(1.0, 3600.0));
+  k->add_option("--domain", ls->domain, "DDS domain id")->capture_default_str()->transform(integer_in(0, 232));
   k->add_flag("--json", *json, "one JSON object instead of the table");
   k->callback([ls, json, &context] { context.exit_code = lockstep(*ls, *json, install_stop_handlers()); });
 
@@ -279,14 +286,15 @@ void add_bench(CLI::App& app, Context& context) {
   p->group("");  // hidden: `row bench` starts these itself
   p->add_option("--role", peer->role, "state, responder or echo");
   p->add_option("--vendor", peer->vendor);
-  p->add_option("--domain", peer->domain);
+  p->add_option("--domain", peer->domain)->transform(integer_in(0, 232));
   p->add_option("--id", peer->id);
-  p->add_option("--rate", peer->rate_hz);
-  p->add_option("--limit", peer->limit_s);
-  p->add_option("--position", peer->position_m);
-  p->add_option("--neighbours", peer->neighbours);
-  p->add_option("--lane", peer->lane);
-  p->add_option("--segment-length", peer->segment_length_m);
+  p->add_option("--rate", peer->rate_hz)->check(finite_in(0.01, 1000.0));
+  // The benchmarks give their peers their own bounds plus a margin: scale's discovery bound + window + 30 s.
+  p->add_option("--limit", peer->limit_s)->check(duration_s(3 * max_bound_s));
+  p->add_option("--position", peer->position_m)->check(finite_in(-1.0e7, 1.0e7));
+  p->add_option("--neighbours", peer->neighbours)->transform(integer_in(0, 100000));
+  p->add_option("--lane", peer->lane)->transform(integer_in(0, 3));
+  p->add_option("--segment-length", peer->segment_length_m)->check(finite_in(0.0, 100000.0));
   p->add_option("--report", peer->report_path);
   p->callback([peer, &context] { context.exit_code = bench::run_peer(*peer, install_stop_handlers()); });
 }

@@ -11,6 +11,7 @@
 
 #include "children.hpp"
 #include "commands.hpp"
+#include "option_checks.hpp"
 #include "row/conform/cases.hpp"
 #include "row/conform/junit.hpp"
 #include "row/conform/scene.hpp"
@@ -208,7 +209,9 @@ void add_conform(CLI::App& app, Context& context) {
   cmd->add_option("--peer", o->peer, "the vehicle id of the implementation under test");
   cmd->add_option("--vendor", o->vendor, "the kit's DDS vendor")->capture_default_str();
   cmd->add_option("--iut-vendor", o->iut_vendor, "the vendor written into the scenes for the IUT (default: --vendor)");
-  cmd->add_option("--domain", o->domain, "DDS domain id of the kit and the scenes")->capture_default_str();
+  cmd->add_option("--domain", o->domain, "DDS domain id of the kit and the scenes")
+      ->capture_default_str()
+      ->transform(integer_in(0, 232));
   cmd->add_option("--cases", o->cases, "a glob or regex on case names (default: every case of the role)")
       ->check([](const std::string& p) { return conform::valid_pattern(p) ? std::string() : "not a valid pattern"; });
   cmd->add_option("--junit", o->junit, "write a JUnit XML report to this file");
@@ -216,7 +219,8 @@ void add_conform(CLI::App& app, Context& context) {
                                    "{domain}; e.g. \"row vehicle --scenario {scene} --id {peer} --epoch-ns {epoch_ns}\"");
   cmd->add_option("--vendor-config", o->vendor_config, "a vendor XML file for the kit (default: loopback only)");
   cmd->add_option("--startup-ms", o->startup_ms, "run time 0 of each case is this long after the IUT is started")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->transform(integer_in(0, 3600000));
   cmd->add_option("--scene", o->scene, "print the scene (responder, merging, merging-rival) with --peer and exit");
   cmd->add_flag("--list", o->list, "print the catalogue, one line per case, and exit");
   cmd->footer("Exit codes: 0 every selected case passed, 1 a case failed or was inconclusive, 2 usage or set-up "

@@ -78,6 +78,35 @@ TEST(BenchSmoke, LatencyPrintsEveryFieldAndLeavesNoProcess) {
   EXPECT_EQ(peers_running(domain), 0);
 }
 
+/// Runs `command` and parses its whole stdout as JSON: one object and nothing else (human lines go to stderr).
+nlohmann::json only_json_on_stdout(const std::string& command) {
+  int status = -1;
+  const std::string out = run(command + " 2>/dev/null", status);
+  EXPECT_EQ(status, 0) << command << "\n" << out;
+  const nlohmann::json j = nlohmann::json::parse(out, nullptr, false);  // strict: text before or after fails
+  EXPECT_TRUE(j.is_object()) << command << ": stdout is not one JSON object:\n" << out;
+  return j;
+}
+
+TEST(BenchSmoke, LockstepJsonIsAllOfStdout) {
+  const auto j = only_json_on_stdout(row_exe + " bench lockstep --vendor " + vendor + " --vehicles 3 --until 2" +
+                                     " --json --domain " + std::to_string(domain + 2));
+  EXPECT_TRUE(j.contains("speedup")) << j.dump();
+  EXPECT_EQ(j.value("vehicles", 0), 3) << j.dump();
+}
+
+TEST(BenchSmoke, ScaleJsonIsAllOfStdout) {
+  const auto j = only_json_on_stdout(row_exe + " bench scale --vendor " + vendor + " --vehicles 3 --window 1" +
+                                     " --discovery-bound 20 --json --domain " + std::to_string(domain + 3));
+  EXPECT_EQ(j.value("vehicles", 0), 3) << j.dump();
+  EXPECT_TRUE(j.contains("cpu_percent_host")) << j.dump();
+}
+
+TEST(BenchSmoke, AreasJsonIsAllOfStdout) {
+  const auto j = only_json_on_stdout(row_exe + " areas --v-ego 20 --v-l1 20 --v-l2 20 --v-f2 20");
+  EXPECT_TRUE(j.contains("forbidden_f2")) << j.dump();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {

@@ -41,3 +41,11 @@ if(ROW_WITH_CYCLONEDDS AND ROW_WITH_FASTDDS)
   row_add_conform_test(fastdds_kit_cyclonedds_vehicle fastdds cyclonedds 155 merging
                        merging.reports_started_completed)
 endif()
+if(ROW_WITH_CYCLONEDDS)
+  # The IUT that the kit starts holds none of the kit's descriptors (its DDS sockets above all).
+  add_test(NAME conform_dds.iut_holds_no_kit_descriptor
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/netns-run ${CMAKE_CURRENT_SOURCE_DIR}/iut_descriptors.sh
+                   $<TARGET_FILE:row> 160)
+  set_tests_properties(conform_dds.iut_holds_no_kit_descriptor PROPERTIES LABELS "transport;conform;cyclonedds"
+                       TIMEOUT 90 RESOURCE_LOCK dds)
+endif()

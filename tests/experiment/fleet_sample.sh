@@ -24,7 +24,9 @@ for ((k = ${FIRST:-0}; k < n; k++)); do
   until_args=()
   [ -n "$until" ] && until_args=(--until "$until")
   out="$dir/$k.fleet.txt"
-  timeout 900 "$row" fleet "$dir/$k.textproto" --vendor cyclonedds --domain "$domain" --quiet "${until_args[@]}" \
+  # --startup-bound: a hang bound of the join (the flake hunt saw 17 of 21 vehicles not ready within 20 s under load)
+  timeout 900 "$row" fleet "$dir/$k.textproto" --vendor cyclonedds --domain "$domain" --quiet --startup-bound 120 \
+    "${until_args[@]}" \
     --trace "$dir/$k.trace" >"$out" 2>&1
   rc=$?
   fleet_line=$(awk '$1 == "ego" { print; exit }' "$out")

@@ -1,17 +1,24 @@
 // A participant for the DDS Security tests (test_security.cpp) and for the round-trip cost of security
 // (docs/security.md). One Transport, secure or not, and a role:
 //   talker     publishes its VehicleState and a MergeRequest to --to (a marker id no certificate carries) as
-//              vehicle --as (default: --id), every 1/--rate s, for --limit s;
-//   listener   counts what it receives for --limit s;
+//              vehicle --as (default: --id), every 1/--rate s;
+//   listener   counts what it receives;
 //   requester  asks --peer once a second (a fresh RequesterSession each time) and records how the core handled
 //              each response (ResponseHandling);
 //   liar       answers every request addressed to --answer-for with a consent sent as vehicle --as;
 //   responder  answers the requests addressed to it (rational responder), as transport_probe does;
-//   pinger     waits for --peer, then sends --count requests one after the other and prints the round trips.
+//   pinger     repeats a warm-up request to --peer until it is answered, then sends --count requests one after the
+//              other and prints the round trips.
+// When a role ends: without --until or --until-file, after a window of --limit s. With them, once every count of
+// --until=KEY:N[,KEY:N...] reached N (KEY: a key of the RESULT line, e.g. from_car1, wrong_partition,
+// handling_wrong_sender; the line "REACHED" is printed then) and the file --until-file=PATH exists; --limit is then a
+// hang bound, and running out of it is exit 3. So a test ends its probes on what they saw, not on a clock that
+// started before discovery and the secure handshakes: a listener on N samples, a talker once the test made PATH.
 // Security: --secure=DIR uses the files `row security init DIR` made for identity --identity (default --id) and
 // publishes in the partition of that identity (--partition overrides it; --partitioned turns partitions on without
 // security). Every role but the pinger ends with one line "RESULT key=value ..." on stdout, and the process exits 0;
-// 2 means the transport could not be opened (its message on stderr).
+// 2 means the transport could not be opened (its message on stderr), 3 that --limit ran out before the --until
+// conditions held, 4 a malformed --until.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -21,7 +28,7 @@
 #include <map>
 #include <optional>
 #include <string>
-#include <thread>
+#include <utility>
 #include <vector>
 
 #include "row/protocol/requester.hpp"
@@ -52,36 +59,98 @@ struct Counts {
   std::map<std::string, int> handling;  // requester: ResponseHandling -> count
 };
 
+/// The key=value pairs of the RESULT line, in the order printed.
+std::vector<std::pair<std::string, long long>> result_values(const Counts& c, const transport::TransportStats& stats) {
+  std::vector<std::pair<std::string, long long>> values{
+      {"accepted", c.accepted},
+      {"refused", static_cast<long long>(stats.refused_total())},
+      {"wrong_partition",
+       static_cast<long long>(stats.refused[static_cast<std::size_t>(transport::Refusal::wrong_partition)])},
+      {"to_marker", c.requests_to_marker}};
+  for (const auto& [sender, n] : c.accepted_from) values.emplace_back("from_" + sender, n);
+  for (const auto& [h, n] : c.handling) values.emplace_back("handling_" + h, n);
+  return values;
+}
+
 void print_result(const Counts& c, const transport::TransportStats& stats) {
-  std::printf("RESULT accepted=%d refused=%llu wrong_partition=%llu to_marker=%d", c.accepted,
-              static_cast<unsigned long long>(stats.refused_total()),
-              static_cast<unsigned long long>(
-                  stats.refused[static_cast<std::size_t>(transport::Refusal::wrong_partition)]),
-              c.requests_to_marker);
-  for (const auto& [sender, n] : c.accepted_from) std::printf(" from_%s=%d", sender.c_str(), n);
-  for (const auto& [h, n] : c.handling) std::printf(" handling_%s=%d", h.c_str(), n);
+  std::printf("RESULT");
+  for (const auto& [key, n] : result_values(c, stats)) std::printf(" %s=%lld", key.c_str(), n);
   std::printf("\n");
   std::fflush(stdout);
+}
+
+/// What ends a role before --limit (see the top of the file): every count reached, and the file there.
+struct Until {
+  std::vector<std::pair<std::string, long long>> counts;  // RESULT key -> at least this many
+  std::string file;
+  bool any() const { return !counts.empty() || !file.empty(); }
+};
+
+/// Parses --until's "KEY:N[,KEY:N...]" into `until`. @return false when an item is not KEY:N with N > 0.
+bool parse_counts(const std::string& text, Until& until) {
+  std::size_t at = 0;
+  while (at < text.size()) {
+    const auto comma = std::min(text.find(',', at), text.size());
+    const std::string item = text.substr(at, comma - at);
+    const auto colon = item.rfind(':');
+    if (colon == std::string::npos || colon == 0) return false;
+    char* end = nullptr;
+    const long long n = std::strtoll(item.c_str() + colon + 1, &end, 10);
+    if (end == item.c_str() + colon + 1 || *end != '\0' || n <= 0) return false;
+    until.counts.emplace_back(item.substr(0, colon), n);
+    at = comma + 1;
+  }
+  return true;
+}
+
+/// @return true when every count of `until` is reached in `values` (a key not there counts 0).
+bool counts_reached(const Until& until, const std::vector<std::pair<std::string, long long>>& values) {
+  for (const auto& [key, wanted] : until.counts) {
+    const auto found = std::find_if(values.begin(), values.end(), [&](const auto& v) { return v.first == key; });
+    if (found == values.end() || found->second < wanted) return false;
+  }
+  return true;
+}
+
+/// @brief Repeats one request to `peer` (id 0, which the measured requests never use) every 100 ms until its answer
+/// comes or `give_up`. An answer means that the request writer and the response reader on both sides have matched
+/// (secure matching takes longer, and by how much depends on the load); the responder answers every copy of the same
+/// (requester, request id) with its first answer, so the repeats change nothing it decides.
+/// @return true when answered.
+bool warm_up(transport::Transport& t, const std::string& id, const std::string& peer, Clock::time_point give_up) {
+  using namespace std::chrono;
+  MergeRequest r;
+  r.request_id = 0;
+  r.from = id;
+  r.to = peer;
+  r.target_lane = 2;
+  std::vector<transport::Incoming> in;
+  auto last_sent = Clock::now() - seconds{1};
+  while (Clock::now() < give_up) {
+    if (Clock::now() - last_sent >= milliseconds{100}) {
+      last_sent = Clock::now();
+      r.sent_at = now();
+      t.publish(r, r.sent_at);
+    }
+    t.wait_for(milliseconds{50});
+    in.clear();
+    t.drain(now(), in);
+    for (const auto& item : in) {
+      const auto* m = std::get_if<Message>(&item);
+      if (const auto* a = m ? std::get_if<MergeResponse>(m) : nullptr; a && a->request_id == r.request_id) return true;
+    }
+  }
+  return false;
 }
 
 int ping(transport::Transport& t, const std::string& id, const std::string& peer, int count, double limit_s) {
   using namespace std::chrono;
   const auto give_up = Clock::now() + duration_cast<Clock::duration>(duration<double>(limit_s));
   std::vector<transport::Incoming> in;
-  bool seen = false;
-  while (!seen && Clock::now() < give_up) {
-    t.wait_for(milliseconds{50});
-    in.clear();
-    t.drain(now(), in);
-    for (const auto& item : in) {
-      if (const auto* m = std::get_if<Message>(&item); m && sender_of(*m) == peer) seen = true;
-    }
-  }
-  if (!seen) {
-    std::fprintf(stderr, "pinger: never heard %s\n", peer.c_str());
+  if (!warm_up(t, id, peer, give_up)) {
+    std::fprintf(stderr, "pinger: %s never answered the warm-up request\n", peer.c_str());
     return 1;
   }
-  std::this_thread::sleep_for(milliseconds{1000});  // let every endpoint match (secure matching takes longer)
   std::vector<double> rtt_us;
   for (int i = 1; i <= count && Clock::now() < give_up; ++i) {
     MergeRequest r;
@@ -134,6 +203,12 @@ int main(int argc, char** argv) {
   const double rate = std::atof(arg(argc, argv, "--rate", "20").c_str());
   const double limit_s = std::atof(arg(argc, argv, "--limit", "10").c_str());
   const int count = std::atoi(arg(argc, argv, "--count", "1000").c_str());
+  Until until;
+  until.file = arg(argc, argv, "--until-file", "");
+  if (!parse_counts(arg(argc, argv, "--until", ""), until)) {
+    std::fprintf(stderr, "security_probe: --until wants KEY:N[,KEY:N...] with N > 0\n");
+    return 4;
+  }
 
   transport::BackendConfig config;
   config.domain_id = domain;
@@ -176,7 +251,9 @@ int main(int argc, char** argv) {
   const auto period = duration_cast<nanoseconds>(duration<double>(1.0 / rate));
   auto last_ask = start - seconds{10};
   std::vector<transport::Incoming> in;
-  while (duration<double>(Clock::now() - start).count() < limit_s) {
+  bool reached = false;  // every count of --until
+  bool ended = false;    // every --until condition, before --limit
+  while (!ended && duration<double>(Clock::now() - start).count() < limit_s) {
     self.stamp = now();
     ++self.seq;
     // publish() validates as a receiver would; the sender names are the caller's business (that is the test).
@@ -231,7 +308,16 @@ int main(int argc, char** argv) {
         ++counts.handling[to_string(session->on_response(*response, now()))];
       }
     }
+    if (!until.any()) continue;
+    if (!reached && counts_reached(until, result_values(counts, t.stats()))) {
+      reached = true;
+      if (!until.counts.empty()) {
+        std::printf("REACHED\n");
+        std::fflush(stdout);
+      }
+    }
+    ended = reached && (until.file.empty() || std::filesystem::exists(until.file));
   }
   print_result(counts, t.stats());
-  return 0;
+  return until.any() && !ended ? 3 : 0;
 }

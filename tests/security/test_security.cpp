@@ -121,8 +121,31 @@ class Probe {
   }
   std::string output() const { return read(out_) + read(err_); }
 
+  /// Waits up to `limit` for a line `line` in the probe's stdout. @return false when the limit passed or the probe
+  /// exited without it (its exit code is kept for wait()).
+  bool wait_for_line(const std::string& line, std::chrono::seconds limit) {
+    const auto until = std::chrono::steady_clock::now() + limit;
+    while (std::chrono::steady_clock::now() < until) {
+      std::istringstream lines(read(out_));
+      for (std::string l; std::getline(lines, l);) {
+        if (l == line) return true;
+      }
+      if (exited()) return false;
+      std::this_thread::sleep_for(std::chrono::milliseconds{20});
+    }
+    return false;
+  }
+
  private:
   static constexpr int unknown = -1000;
+  /// @return true when the process has exited (it is reaped then and its code kept).
+  bool exited() {
+    if (pid_ <= 0 || code_ != unknown) return true;
+    int status = 0;
+    if (::waitpid(pid_, &status, WNOHANG) != pid_) return false;
+    code_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return true;
+  }
   static std::string read(const fs::path& p) {
     std::ostringstream s;
     s << std::ifstream(p).rdbuf();
@@ -175,7 +198,32 @@ class Security : public ::testing::Test {
   static void TearDownTestSuite() { fs::remove_all(g_keys.root); }
 };
 
-constexpr std::chrono::seconds kBound{30};
+// No verdict here depends on how long discovery and the secure handshakes take (a loaded machine makes them take
+// tens of seconds): a probe ends on what it saw (--until=KEY:N, e.g. N samples from its talker) and a talker once
+// the test has made its stop file (--until-file) after the listeners it feeds are done. kProbeLimit is each probe's
+// --limit, a hang bound of its loop, not a window; kBound, the bound of every wait on a probe, adds a margin for the
+// participant's creation and teardown (secure ones took over 20 s under a load of 100-270 on 2 cores). Both only
+// matter when something hangs; on an idle machine a probe ends within a few seconds.
+constexpr std::chrono::seconds kProbeLimit{60};
+constexpr std::chrono::seconds kBound = kProbeLimit + std::chrono::seconds{60};
+const std::string kLimit = "--limit=" + std::to_string(kProbeLimit.count());
+/// The samples from its talker after which a listener ends (two per period: state and request, so 1 s at 20 Hz).
+constexpr int kHeard = 40;
+
+/// @return --until=from_ID:kHeard, the end of a listener of `id`.
+std::string until_heard(const std::string& id) { return "--until=from_" + id + ":" + std::to_string(kHeard); }
+
+/// A stop file for the talkers of one test: they talk until the test makes it (make()), after their listeners ended.
+class StopFile {
+ public:
+  explicit StopFile(const std::string& name) : path_(g_keys.root / (name + ".stop")) { fs::remove(path_); }
+  ~StopFile() { fs::remove(path_); }
+  std::string flag() const { return "--until-file=" + path_.string(); }
+  void make() const { std::ofstream(path_) << "stop\n"; }
+
+ private:
+  fs::path path_;
+};
 
 TEST_F(Security, InitMakesEveryFileAndSignsThem) {
   for (const char* f : {"ca_cert.pem", "ca_key.pem", "governance.xml", "governance.p7s"}) {
@@ -197,10 +245,13 @@ TEST_F(Security, InitMakesEveryFileAndSignsThem) {
 }
 
 TEST_F(Security, SecureVehiclesHearEachOther) {
-  Probe listener("baseline_listener", {"--role=listener", "--id=car2", secure(g_keys.fleet), "--limit=8"});
-  Probe talker("baseline_talker", {"--role=talker", "--id=car1", secure(g_keys.fleet), "--limit=7"});
-  ASSERT_EQ(talker.wait(kBound), 0) << talker.output();
+  StopFile stop("baseline");
+  Probe listener("baseline_listener",
+                 {"--role=listener", "--id=car2", secure(g_keys.fleet), kLimit, until_heard("car1")});
+  Probe talker("baseline_talker", {"--role=talker", "--id=car1", secure(g_keys.fleet), kLimit, stop.flag()});
   ASSERT_EQ(listener.wait(kBound), 0) << listener.output();
+  stop.make();
+  ASSERT_EQ(talker.wait(kBound), 0) << talker.output();
   auto r = listener.result();
   EXPECT_GT(r["from_car1"], 20) << listener.output();
   EXPECT_EQ(r["refused"], 0);
@@ -215,19 +266,31 @@ struct Outsiders {
 
 /// Runs a fleet pair (listener car2, talker `fleet_talker`, both with the fleet's keys) beside `outsiders`, all four
 /// at once; each pair must hear itself and neither must hear the other. `tag` names the probes.
+///
+/// Every probe runs until the stop file exists, which the test makes once both listeners heard their own talker
+/// kHeard times: so each listener was listening while the other pair's talker was talking and demonstrably heard
+/// by its own listener, however long each pair's discovery (and the fleet's handshake) took.
 void expect_pairs_apart(const std::string& tag, const std::string& fleet_talker, const Outsiders& outsiders) {
   auto with_flag = [&](std::vector<std::string> args) {
     if (!outsiders.secure_flag.empty()) args.push_back(outsiders.secure_flag);
     return args;
   };
-  Probe listener(tag + "_fleet_listener", {"--role=listener", "--id=car2", secure(g_keys.fleet), "--limit=8"});
-  Probe talker(tag + "_fleet_talker", {"--role=talker", "--id=" + fleet_talker, secure(g_keys.fleet), "--limit=7"});
-  Probe eavesdropper(tag + "_listener", with_flag({"--role=listener", "--id=" + outsiders.listener_id, "--limit=8"}));
-  Probe intruder(tag + "_talker", with_flag({"--role=talker", "--id=" + outsiders.talker_id, "--limit=7"}));
-  ASSERT_EQ(talker.wait(kBound), 0) << talker.output();
-  ASSERT_EQ(intruder.wait(kBound), 0) << intruder.output();
+  StopFile stop(tag);
+  Probe listener(tag + "_fleet_listener", {"--role=listener", "--id=car2", secure(g_keys.fleet), kLimit,
+                                           until_heard(fleet_talker), stop.flag()});
+  Probe talker(tag + "_fleet_talker",
+               {"--role=talker", "--id=" + fleet_talker, secure(g_keys.fleet), kLimit, stop.flag()});
+  Probe eavesdropper(tag + "_listener", with_flag({"--role=listener", "--id=" + outsiders.listener_id, kLimit,
+                                                   until_heard(outsiders.talker_id), stop.flag()}));
+  Probe intruder(tag + "_talker",
+                 with_flag({"--role=talker", "--id=" + outsiders.talker_id, kLimit, stop.flag()}));
+  ASSERT_TRUE(listener.wait_for_line("REACHED", kBound)) << listener.output();
+  ASSERT_TRUE(eavesdropper.wait_for_line("REACHED", kBound)) << eavesdropper.output();
+  stop.make();
   ASSERT_EQ(listener.wait(kBound), 0) << listener.output();
   ASSERT_EQ(eavesdropper.wait(kBound), 0) << eavesdropper.output();
+  ASSERT_EQ(talker.wait(kBound), 0) << talker.output();
+  ASSERT_EQ(intruder.wait(kBound), 0) << intruder.output();
   auto fleet = listener.result();
   auto spy = eavesdropper.result();
   EXPECT_GT(fleet["from_" + fleet_talker], 20) << "the fleet itself must work, or the zeros below prove nothing";
@@ -248,11 +311,14 @@ TEST_F(Security, AParticipantWithAnotherCasCertificateGetsNothingAndIsNotHeard) 
 }
 
 // A vehicle of the fleet cannot publish in another vehicle's partition: its own permissions refuse the writer.
+// The listener listens until the forger is done (refused, or, were it not, after its 5 s window of talk).
 TEST_F(Security, WritingIntoAnotherVehiclesPartitionIsRefused) {
-  Probe listener("partition_listener", {"--role=listener", "--id=car2", secure(g_keys.fleet), "--limit=6"});
+  StopFile stop("partition");
+  Probe listener("partition_listener", {"--role=listener", "--id=car2", secure(g_keys.fleet), kLimit, stop.flag()});
   Probe forger("partition_forger", {"--role=talker", "--id=car1", "--identity=car3", "--partition=car1",
                                     secure(g_keys.fleet), "--limit=5"});
   EXPECT_EQ(forger.wait(kBound), 2) << forger.output();
+  stop.make();
   ASSERT_EQ(listener.wait(kBound), 0) << listener.output();
   EXPECT_EQ(listener.result()["accepted"], 0) << listener.output();
 }
@@ -260,10 +326,13 @@ TEST_F(Security, WritingIntoAnotherVehiclesPartitionIsRefused) {
 // A vehicle of the fleet writing in its own partition but in another vehicle's name: the receiving transport
 // refuses every such sample (Refusal::wrong_partition).
 TEST_F(Security, WritingInAnotherVehiclesNameIsRefusedByTheTransport) {
-  Probe listener("name_listener", {"--role=listener", "--id=car2", secure(g_keys.fleet), "--limit=8"});
-  Probe liar("name_liar", {"--role=talker", "--id=car3", "--as=car1", secure(g_keys.fleet), "--limit=7"});
-  ASSERT_EQ(liar.wait(kBound), 0) << liar.output();
+  StopFile stop("name");
+  Probe listener("name_listener", {"--role=listener", "--id=car2", secure(g_keys.fleet), kLimit,
+                                   "--until=wrong_partition:" + std::to_string(kHeard)});
+  Probe liar("name_liar", {"--role=talker", "--id=car3", "--as=car1", secure(g_keys.fleet), kLimit, stop.flag()});
   ASSERT_EQ(listener.wait(kBound), 0) << listener.output();
+  stop.make();
+  ASSERT_EQ(liar.wait(kBound), 0) << liar.output();
   auto r = listener.result();
   EXPECT_EQ(r["from_car1"], 0) << listener.output();
   EXPECT_EQ(r["accepted"], 0);
@@ -272,15 +341,19 @@ TEST_F(Security, WritingInAnotherVehiclesNameIsRefusedByTheTransport) {
 
 // car1 asks car2, who is not there; car3 answers in its own name (the transport lets it through, the core refuses
 // it: wrong_sender) and in car2's name (the transport refuses it: wrong_partition). Nothing is accepted.
+// The requester ends once it has seen both refusals (twice each: it asks once a second), the liars after it.
 TEST_F(Security, AResponseInAnotherVehiclesNameIsRefused) {
-  Probe ego("response_ego", {"--role=requester", "--id=car1", "--peer=car2", secure(g_keys.fleet), "--limit=8"});
+  StopFile stop("response");
+  Probe ego("response_ego", {"--role=requester", "--id=car1", "--peer=car2", secure(g_keys.fleet), kLimit,
+                             "--until=handling_wrong_sender:2,wrong_partition:2"});
   Probe honest_liar("response_liar_own_name",
-                    {"--role=liar", "--id=car3", "--answer-for=car2", secure(g_keys.fleet), "--limit=8"});
-  Probe impostor("response_liar_car2",
-                 {"--role=liar", "--id=car3", "--as=car2", "--answer-for=car2", secure(g_keys.fleet), "--limit=8"});
+                    {"--role=liar", "--id=car3", "--answer-for=car2", secure(g_keys.fleet), kLimit, stop.flag()});
+  Probe impostor("response_liar_car2", {"--role=liar", "--id=car3", "--as=car2", "--answer-for=car2",
+                                        secure(g_keys.fleet), kLimit, stop.flag()});
+  ASSERT_EQ(ego.wait(kBound), 0) << ego.output();
+  stop.make();
   ASSERT_EQ(honest_liar.wait(kBound), 0) << honest_liar.output();
   ASSERT_EQ(impostor.wait(kBound), 0) << impostor.output();
-  ASSERT_EQ(ego.wait(kBound), 0) << ego.output();
   auto r = ego.result();
   EXPECT_GT(r["handling_wrong_sender"], 0) << ego.output();
   EXPECT_EQ(r["handling_accepted"], 0) << ego.output();
@@ -344,6 +417,7 @@ std::size_t occurrences(const std::string& haystack, const std::string& needle) 
 // DDS Security does not hide). The plain capture must hold it (or the test could never fail), the secure one not.
 TEST_F(Security, AnEncryptedRunShowsNoPlaintextPayloadOnLoopback) {
   const std::string marker = "zzPlainMarker42";
+  const std::string until_marker = "--until=to_marker:" + std::to_string(kHeard / 2);  // the requests alone
   {
     LoopbackCapture probe_socket;
     if (!probe_socket.ok()) GTEST_SKIP() << "no AF_PACKET socket (needs root, as scripts/netns-run gives)";
@@ -351,10 +425,13 @@ TEST_F(Security, AnEncryptedRunShowsNoPlaintextPayloadOnLoopback) {
   std::string plain;
   {
     LoopbackCapture capture;
-    Probe listener("capture_plain_listener", {"--role=listener", "--id=car2", "--to=" + marker, "--limit=5"});
-    Probe talker("capture_plain_talker", {"--role=talker", "--id=car1", "--to=" + marker, "--limit=4"});
-    ASSERT_EQ(talker.wait(kBound), 0) << talker.output();
+    StopFile stop("capture_plain");
+    Probe listener("capture_plain_listener",
+                   {"--role=listener", "--id=car2", "--to=" + marker, kLimit, until_marker});
+    Probe talker("capture_plain_talker", {"--role=talker", "--id=car1", "--to=" + marker, kLimit, stop.flag()});
     ASSERT_EQ(listener.wait(kBound), 0) << listener.output();
+    stop.make();
+    ASSERT_EQ(talker.wait(kBound), 0) << talker.output();
     EXPECT_GT(listener.result()["to_marker"], 10) << listener.output();
     plain = capture.stop();
   }
@@ -362,11 +439,14 @@ TEST_F(Security, AnEncryptedRunShowsNoPlaintextPayloadOnLoopback) {
   long heard = 0;
   {
     LoopbackCapture capture;
-    Probe listener("capture_secure_listener", {"--role=listener", "--id=car2", "--to=" + marker, secure(g_keys.fleet), "--limit=6"});
+    StopFile stop("capture_secure");
+    Probe listener("capture_secure_listener",
+                   {"--role=listener", "--id=car2", "--to=" + marker, secure(g_keys.fleet), kLimit, until_marker});
     Probe talker("capture_secure_talker",
-                 {"--role=talker", "--id=car1", "--to=" + marker, secure(g_keys.fleet), "--limit=5"});
-    ASSERT_EQ(talker.wait(kBound), 0) << talker.output();
+                 {"--role=talker", "--id=car1", "--to=" + marker, secure(g_keys.fleet), kLimit, stop.flag()});
     ASSERT_EQ(listener.wait(kBound), 0) << listener.output();
+    stop.make();
+    ASSERT_EQ(talker.wait(kBound), 0) << talker.output();
     heard = listener.result()["to_marker"];
     encrypted = capture.stop();
   }

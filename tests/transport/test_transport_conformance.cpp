@@ -261,25 +261,27 @@ TEST_F(Conformance, BadSamplesAreRefusedWithTheirReason) {
       {"300 m/s", too_fast, Refusal::out_of_range},     {"version 99", old_version, Refusal::bad_version},
       {"decision 7", bad_enum, Refusal::unknown_enum},  {"to itself", to_self, Refusal::self_addressed},
   };
+  // One case at a time: each bad sample is written alone and the test waits (bounded) until b has refused it. The
+  // verdict depends on what arrived, not on order across topics nor on more samples than a key's history keeps
+  // (the state topic keeps 4 per key; four of these cases share the key "mallory").
+  std::vector<Incoming> got;
+  std::uint64_t refused_so_far = refused_before;
   for (const auto& c : cases) {
     EXPECT_EQ(a->publish(c.message, now()), Status::invalid_argument) << c.name << ": publish must refuse it";
     ASSERT_EQ(a->backend().write(c.message), Status::ok) << c.name;  // the raw backend sends it anyway
+    const auto reason = static_cast<std::size_t>(c.reason);
+    const std::uint64_t reason_before = b->stats().refused[reason];
+    EXPECT_TRUE(receive_until(*b, got, [&](const auto&) { return b->stats().refused[reason] > reason_before; }))
+        << c.name << ": not refused as " << to_string(c.reason) << " within 10 s";
+    EXPECT_EQ(b->stats().refused_total(), refused_so_far + 1) << c.name << ": exactly one refusal";
+    refused_so_far = b->stats().refused_total();
   }
-  MergeStatus marker;  // a valid sample after the bad ones: when it arrives, the bad ones have been judged
-  marker.vehicle = "mallory";
-  marker.stamp = now();
-  ASSERT_EQ(a->publish(marker, now()), Status::ok);
-  std::vector<Incoming> got;
-  ASSERT_TRUE(receive_until(*b, got, [&](const auto& in) { return !messages<MergeStatus>(in).empty(); }));
   for (const auto& item : got) {
     if (const auto* m = std::get_if<Message>(&item)) {
       if (const auto* v = std::get_if<VehicleState>(m)) EXPECT_EQ(v->id, "hello") << "a bad state reached the core";
       EXPECT_FALSE(std::holds_alternative<MergeRequest>(*m));
       EXPECT_FALSE(std::holds_alternative<MergeResponse>(*m));
     }
-  }
-  for (const auto& c : cases) {
-    EXPECT_GE(b->stats().refused[static_cast<std::size_t>(c.reason)], 1U) << c.name << ": " << to_string(c.reason);
   }
   EXPECT_EQ(b->stats().refused_total() - refused_before, std::size(cases));
 }

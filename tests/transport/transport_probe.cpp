@@ -2,17 +2,18 @@
 //   state      publishes its VehicleState at --rate Hz until killed (peer-loss tests);
 //   responder  publishes state and answers MergeRequests to --id with a rational ResponderEndpoint;
 //   requester  publishes state, asks --peer once, and exits 0 when the negotiation ends consented (1 otherwise);
-//   pinger     waits for --peer (a responder), then sends --count requests one after the other and prints the
-//              round trip request -> response (min, p50, p90, p99, max in microseconds). docs/transport.md quotes it.
+//   pinger     repeats a warm-up request to --peer (a responder) until it is answered, then sends --count requests
+//              one after the other and prints the round trip request -> response (min, p50, p90, p99, max in
+//              microseconds). docs/transport.md quotes it.
 // It stamps with the host's monotonic clock, as the suite does. --vendor-config=FILE gives the backend a vendor XML
 // of the caller's own (tests/transport/packet_loss.sh: a veth interface between two network namespaces).
 #include <algorithm>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "row/protocol/requester.hpp"
@@ -29,28 +30,52 @@ std::string arg(int argc, char** argv, const char* name, const char* fallback) {
   return fallback;
 }
 
-// Round trips of `count` requests to `peer`, one at a time, after the peer's state was seen.
+using Clock = std::chrono::steady_clock;
+
+row::Time stamp_now() { return std::chrono::duration_cast<row::Time>(Clock::now().time_since_epoch()); }
+
+/// @brief Repeats one request to `peer` (id 0, which the measured requests never use) every 100 ms until its answer
+/// comes or `give_up`. An answer means that the request writer and the response reader on both sides have matched;
+/// the responder answers every copy of the same (requester, request id) with its first answer, so the repeats
+/// change nothing it decides. @return true when answered.
+bool warm_up(row::transport::Transport& t, const std::string& id, const std::string& peer, Clock::time_point give_up) {
+  using namespace row;
+  using namespace std::chrono;
+  MergeRequest r;
+  r.request_id = 0;
+  r.from = id;
+  r.to = peer;
+  r.target_lane = 2;
+  std::vector<transport::Incoming> in;
+  auto last_sent = Clock::now() - seconds{1};
+  while (Clock::now() < give_up) {
+    if (Clock::now() - last_sent >= milliseconds{100}) {
+      last_sent = Clock::now();
+      r.sent_at = stamp_now();
+      t.publish(r, r.sent_at);
+    }
+    t.wait_for(milliseconds{50});
+    in.clear();
+    t.drain(stamp_now(), in);
+    for (const auto& item : in) {
+      const auto* m = std::get_if<Message>(&item);
+      if (const auto* a = m ? std::get_if<MergeResponse>(m) : nullptr; a && a->request_id == r.request_id) return true;
+    }
+  }
+  return false;
+}
+
+// Round trips of `count` requests to `peer`, one at a time, after a warm-up request was answered.
 int ping(row::transport::Transport& t, const std::string& id, const std::string& peer, int count, double limit_s) {
   using namespace row;
   using namespace std::chrono;
-  using Clock = steady_clock;
-  auto now = [] { return duration_cast<Time>(Clock::now().time_since_epoch()); };
+  auto now = stamp_now;
   const auto give_up = Clock::now() + duration_cast<Clock::duration>(duration<double>(limit_s));
   std::vector<transport::Incoming> in;
-  bool seen = false;
-  while (!seen && Clock::now() < give_up) {
-    t.wait_for(milliseconds{50});
-    in.clear();
-    t.drain(now(), in);
-    for (const auto& item : in) {
-      if (const auto* m = std::get_if<Message>(&item); m && sender_of(*m) == peer) seen = true;
-    }
-  }
-  if (!seen) {
-    std::fprintf(stderr, "pinger: never heard %s\n", peer.c_str());
+  if (!warm_up(t, id, peer, give_up)) {
+    std::fprintf(stderr, "pinger: %s never answered the warm-up request\n", peer.c_str());
     return 1;
   }
-  std::this_thread::sleep_for(milliseconds{500});  // let every endpoint match
   std::vector<double> rtt_us;
   for (int i = 1; i <= count && Clock::now() < give_up; ++i) {
     MergeRequest r;
