@@ -11,6 +11,7 @@
 
 #include "children.hpp"
 #include "commands.hpp"
+#include "exit_codes.hpp"
 #include "option_checks.hpp"
 #include "row/conform/cases.hpp"
 #include "row/conform/junit.hpp"
@@ -34,6 +35,8 @@ struct ConformOptions {
   std::string vendor_config;
   std::string scene;
   int startup_ms = 1500;
+  std::string start = "epoch";
+  double startup_bound_s = 60.0;
   bool list = false;
 };
 
@@ -102,8 +105,10 @@ conform::Verdict run_one(const conform::CaseInfo& info, const ConformOptions& o,
   if (auto* e = std::get_if<transport::Error>(&opened)) return conform::fail("transport", "", "a transport", e->message);
   auto& t = *std::get<std::unique_ptr<transport::Transport>>(opened);
 
-  const auto epoch = system_clock::now() + milliseconds{o.startup_ms};
-  const auto epoch_ns = duration_cast<nanoseconds>(epoch.time_since_epoch()).count();
+  // Run time 0: a fixed instant handed to the IUT (epoch), or the instant the kit writes tick 0 after the join.
+  const bool join = o.start == "join";
+  auto epoch = std::make_shared<system_clock::time_point>(system_clock::now() + milliseconds{join ? 0 : o.startup_ms});
+  const auto epoch_ns = duration_cast<nanoseconds>(epoch->time_since_epoch()).count();
   std::vector<std::string> argv = split_words(o.iut);
   for (auto& a : argv) {
     replace_all(a, "{scene}", file.string());
@@ -116,11 +121,15 @@ conform::Verdict run_one(const conform::CaseInfo& info, const ConformOptions& o,
   if (auto error = iut.spawn(o.peer, argv)) return conform::fail("IUT", "", "the IUT started", *error);
 
   conform::KitClock clock;
-  clock.now = [epoch] { return duration_cast<Time>(system_clock::now() - epoch); };
-  clock.sleep_until = [epoch](Time at) { std::this_thread::sleep_until(epoch + duration_cast<system_clock::duration>(at)); };
+  clock.now = [epoch] { return duration_cast<Time>(system_clock::now() - *epoch); };
+  clock.sleep_until = [epoch](Time at) { std::this_thread::sleep_until(*epoch + duration_cast<system_clock::duration>(at)); };
   const auto started = steady_clock::now();
   conform::Counterpart kit(plan, o.peer, t, clock);
-  conform::Verdict v = conform::run_case(info, kit);
+  const auto bound = duration_cast<Duration>(duration<double>{o.startup_bound_s});
+  conform::Verdict v = join && !kit.join(bound, [epoch] { *epoch = system_clock::now(); })
+                           ? conform::fail("join", "StepReport", "the IUT ready (StepReport step 0) within " +
+                                           conform::seconds_text(bound), "no ready report")
+                           : conform::run_case(info, kit);
   v.took = duration_cast<Duration>(steady_clock::now() - started);
   for (const auto& exit : iut.poll()) {
     if (exit.code != 0) v.note += (v.note.empty() ? "" : "; ") + std::string("the IUT ") + exit.describe();
@@ -134,27 +143,31 @@ int run(const ConformOptions& o, const std::atomic<bool>& stop) {
     for (const auto& c : conform::catalogue()) {
       if (conform::matches(o.cases, c.name)) std::cout << c.name << "  [" << c.scene << "]  " << c.description << '\n';
     }
-    return 0;
+    return to_int(ExitCode::ok);
   }
   if (!o.scene.empty()) {
     const auto text = conform::scene_text(o.scene, o.peer.empty() ? "iut" : o.peer,
                                           {o.iut_vendor.empty() ? o.vendor : o.iut_vendor, o.domain});
     if (!text) {
       std::cerr << "row conform: no scene '" << o.scene << "' (scenes: responder, merging, merging-rival)\n";
-      return 2;
+      return to_int(ExitCode::usage);
     }
     std::cout << *text;
-    return 0;
+    return to_int(ExitCode::ok);
+  }
+  if (o.start == "join" && o.iut.find("{epoch_ns}") != std::string::npos) {
+    std::cerr << "row conform: --start join gives the IUT no epoch: --iut must not contain {epoch_ns}\n";
+    return to_int(ExitCode::usage);
   }
   if (o.role.empty() || o.peer.empty() || o.iut.empty()) {
     std::cerr << "row conform: --role, --peer and --iut are needed to run cases (--list, --scene need none)\n";
-    return 2;
+    return to_int(ExitCode::usage);
   }
   for (const std::string_view taken : {conform::kit_ego, conform::kit_f2, conform::kit_l2, conform::kit_other,
                                        conform::kit_rival}) {
     if (o.peer == taken) {
       std::cerr << "row conform: --peer must not be one of the kit's ids (ego, f2, l2, f9, vb)\n";
-      return 2;
+      return to_int(ExitCode::usage);
     }
   }
   std::vector<const conform::CaseInfo*> selected;
@@ -163,12 +176,12 @@ int run(const ConformOptions& o, const std::atomic<bool>& stop) {
   }
   if (selected.empty()) {
     std::cerr << "row conform: no " << o.role << " case matches '" << o.cases << "' (row conform --list)\n";
-    return 2;
+    return to_int(ExitCode::usage);
   }
   char dir_template[] = "/tmp/row-conform-XXXXXX";
   if (!::mkdtemp(dir_template)) {
     std::cerr << "row conform: cannot make a folder for the scenes\n";
-    return 2;
+    return to_int(ExitCode::usage);
   }
   const std::filesystem::path dir(dir_template);
   std::vector<conform::Verdict> verdicts;
@@ -191,11 +204,11 @@ int run(const ConformOptions& o, const std::atomic<bool>& stop) {
                          (o.iut_vendor.empty() ? o.vendor : o.iut_vendor) + ")", verdicts, roles);
     if (!out) {
       std::cerr << "row conform: cannot write " << o.junit << '\n';
-      return 2;
+      return to_int(ExitCode::usage);
     }
   }
-  if (stop.load()) return 4;
-  return passed == selected.size() ? 0 : 1;
+  if (stop.load()) return to_int(ExitCode::interrupted);
+  return to_int(passed == selected.size() ? ExitCode::ok : ExitCode::failed);
 }
 
 }  // namespace
@@ -221,6 +234,13 @@ void add_conform(CLI::App& app, Context& context) {
   cmd->add_option("--startup-ms", o->startup_ms, "run time 0 of each case is this long after the IUT is started")
       ->capture_default_str()
       ->transform(integer_in(0, 3600000));
+  cmd->add_option("--start", o->start, "epoch: the IUT is given run time 0 ({epoch_ns}, --startup-ms ahead); join: "
+                                       "the IUT joins as `row vehicle --join` does, and run time 0 is tick 0")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"epoch", "join"}));
+  cmd->add_option("--startup-bound", o->startup_bound_s, "--start join: seconds the IUT has to report ready")
+      ->capture_default_str()
+      ->check(duration_s());
   cmd->add_option("--scene", o->scene, "print the scene (responder, merging, merging-rival) with --peer and exit");
   cmd->add_flag("--list", o->list, "print the catalogue, one line per case, and exit");
   cmd->footer("Exit codes: 0 every selected case passed, 1 a case failed or was inconclusive, 2 usage or set-up "

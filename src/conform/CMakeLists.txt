@@ -3,5 +3,5 @@
 add_library(row_conform STATIC catalogue.cpp verdict.cpp scene.cpp counterpart.cpp case_steps.cpp cases.cpp
   responder_cases.cpp merging_cases.cpp junit.cpp)
 add_library(row::conform ALIAS row_conform)
-target_link_libraries(row_conform PUBLIC row::scenario row::transport)
+target_link_libraries(row_conform PUBLIC row::scenario row::transport PRIVATE row::fleet)  # fleet: the join's ready report
 row_set_warnings(row_conform)

@@ -1,6 +1,8 @@
 // The kit's side of a case: its fakes stepped on the injected clock, and the log of what the IUT wrote.
 #include "row/conform/counterpart.hpp"
 
+#include "row/fleet/vehicle_runner.hpp"
+
 #include <algorithm>
 #include <cstdio>
 
@@ -29,18 +31,52 @@ Counterpart::Counterpart(const scenario::Plan& plan, VehicleId peer, transport::
   next_step_ = std::max<std::int64_t>(0, clock_.now() / plan_.step);
 }
 
-void Counterpart::step() {
-  now_ = plan_.step * next_step_++;
-  clock_.sleep_until(now_);
+bool Counterpart::drain_arrivals() {
+  bool ready = false;
   scratch_.clear();
   transport_.drain(now_, scratch_);
   for (auto& item : scratch_) {
     auto* m = std::get_if<Message>(&item);
     if (!m) continue;
+    if (const auto* r = std::get_if<StepReport>(m)) ready = ready || (r->vehicle == peer_ && r->step == fleet::ready_report);
     if (const auto* s = std::get_if<VehicleState>(m); s && s->id == peer_) peer_state_ = *s;
     referee_.observe(*m);
     heard_.push_back(Arrival{now_, std::move(*m)});
   }
+  return ready;
+}
+
+bool Counterpart::join(Duration bound, const std::function<void()>& start) {
+  const auto republish = std::chrono::milliseconds{100};
+  const auto poll = std::chrono::milliseconds{10};
+  const Time begin = clock_.now();
+  Time next_state = begin;
+  for (bool ready = false; !ready;) {
+    const Time t = clock_.now();
+    if (t - begin > bound) return false;
+    if (t >= next_state) {  // the same sample each time, as step 0 will write it: receivers keep one copy
+      for (const auto& [id, f] : fakes_) {
+        if (!f.publishing) continue;
+        VehicleState initial = f.state;
+        initial.stamp = Time{0};
+        initial.seq = f.state.seq + 1;
+        transport_.publish(initial, Time{0});
+      }
+      next_state = t + republish;
+    }
+    ready = drain_arrivals();
+    if (!ready) clock_.sleep_until(t + poll);
+  }
+  start();
+  transport_.publish(ClockTick{0, Time{0}, 0}, Time{0});
+  next_step_ = 0;
+  return true;
+}
+
+void Counterpart::step() {
+  now_ = plan_.step * next_step_++;
+  clock_.sleep_until(now_);
+  drain_arrivals();
   const double dt = to_seconds(plan_.step);
   for (auto& [id, f] : fakes_) {
     auto& s = f.state;

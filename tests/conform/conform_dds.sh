@@ -4,7 +4,8 @@
 # matching CASES. Without FAULT every case must pass (exit 0, a JUnit report without failures). With FAULT the
 # vehicle runs that fault agent (faulty_vehicle.sh) and the kit must fail (exit 1) with EXPECTED_TEXT in its output
 # and a <failure> in the report. The kit starts, bounds and ends each vehicle by its pid (SIGTERM, then SIGKILL);
-# the kit itself is bounded by timeout(1). Any DDS file left in /dev/shm is removed.
+# the kit itself is bounded by timeout(1). Any DDS file left in /dev/shm is removed. The vehicle joins the kit
+# (`--start join`): each case starts once it has heard the kit's vehicles, however slow discovery is.
 set -u
 row=$1 kit_vendor=$2 iut_vendor=$3 domain=$4 role=$5 cases=$6 fault=${7:-} expected=${8:-}
 here=$(cd "$(dirname "$0")" && pwd)
@@ -18,11 +19,11 @@ cleanup() {
 }
 trap cleanup EXIT
 if [ -z "$fault" ]; then
-  iut="$row vehicle --scenario {scene} --id {peer} --epoch-ns {epoch_ns}"
+  iut="$row vehicle --scenario {scene} --id {peer} --join"
 else
-  iut="$here/faulty_vehicle.sh $row '$fault' {scene} {peer} {epoch_ns}"
+  iut="$here/faulty_vehicle.sh $row '$fault' {scene} {peer} --join"
 fi
-timeout -k 5 200 "$row" conform --role "$role" --peer car1 --startup-ms 500 --vendor "$kit_vendor" --iut-vendor "$iut_vendor" \
+timeout -k 5 200 "$row" conform --role "$role" --peer car1 --start join --startup-bound 60 --vendor "$kit_vendor" --iut-vendor "$iut_vendor" \
   --domain "$domain" --cases "$cases" --junit "$work/report.xml" --iut "$iut" >"$work/out.txt" 2>&1
 code=$?
 cat "$work/out.txt"

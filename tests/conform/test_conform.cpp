@@ -244,5 +244,74 @@ TEST(AgainstFaults, AMergerThatMovesBeforeTheAnswerIgnoresAReject) {
                  "expected no lateral move into f2's negotiable area after f2 rejected request");
 }
 
+/// Two transports on one in-process bus: the kit's and the IUT's.
+struct KitAndIut {
+  std::shared_ptr<transport::InprocBus> bus = std::make_shared<transport::InprocBus>();
+  std::unique_ptr<transport::Transport> kit = open("row-conform");
+  std::unique_ptr<transport::Transport> iut = open("iut_ego");
+  std::unique_ptr<transport::Transport> open(const std::string& name) {
+    transport::BackendConfig config;
+    config.participant_name = name;
+    return std::move(std::get<std::unique_ptr<transport::Transport>>(transport::Transport::open("inproc", config, bus)));
+  }
+};
+
+TEST(Join, AnIutStartedWithJoinReportsReadyAndStartsOnTheKitsTickZero) {
+  const scenario::Plan plan = scene_plan("merging", "iut_ego");
+  std::size_t index = 0;
+  while (plan.vehicles[index].setup.id != "iut_ego") ++index;
+  KitAndIut t;
+  std::atomic<bool> stop{false};
+  fleet::VehicleExit iut_exit = fleet::VehicleExit::interrupted;
+  std::string why;
+  std::thread iut([&] {
+    fleet::RunnerOptions options;
+    options.wait_bound = std::chrono::seconds{30};  // a hang bound: the join ends on tick 0
+    fleet::LockstepVehicle runner(plan, index, *t.iut, options);
+    iut_exit = runner.join_realtime(stop, why);
+  });
+  const auto epoch = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
+  KitClock clock{[epoch] { return std::chrono::duration_cast<Time>(std::chrono::steady_clock::now() - *epoch); },
+                 [epoch](Time at) { std::this_thread::sleep_until(*epoch + at); }};
+  Counterpart kit(plan, "iut_ego", *t.kit, clock);
+  bool started = false;
+  const bool joined = kit.join(std::chrono::seconds{30}, [&] {
+    started = true;
+    *epoch = std::chrono::steady_clock::now();
+  });
+  iut.join();
+  EXPECT_TRUE(joined);
+  EXPECT_TRUE(started);
+  EXPECT_EQ(iut_exit, fleet::VehicleExit::ok) << why;  // it heard tick 0
+  ASSERT_TRUE(kit.peer_state().has_value());            // its initial state, heard during the join
+  EXPECT_EQ(kit.peer_state()->stamp, Time{0});
+  EXPECT_LT(clock.now(), std::chrono::seconds{30});     // run time restarted at tick 0
+}
+
+TEST(Join, WithoutAReadyReportTheKitGivesUpAtItsBoundAndWritesNoTick) {
+  const scenario::Plan plan = scene_plan("merging", "iut_ego");
+  KitAndIut t;
+  Time manual{};
+  KitClock clock{[&] { return manual; }, [&](Time at) { manual = std::max(manual, at); }};
+  Counterpart kit(plan, "iut_ego", *t.kit, clock);
+  bool started = false;
+  EXPECT_FALSE(kit.join(std::chrono::milliseconds{300}, [&] { started = true; }));
+  EXPECT_FALSE(started);
+  EXPECT_EQ(manual, std::chrono::milliseconds{310});  // the first poll past the bound
+  std::vector<transport::Incoming> heard;
+  t.iut->drain(Time{0}, heard);
+  std::size_t states = 0;
+  for (const auto& item : heard) {
+    const auto* m = std::get_if<Message>(&item);
+    if (!m) continue;
+    EXPECT_FALSE(std::holds_alternative<ClockTick>(*m));
+    if (const auto* s = std::get_if<VehicleState>(m)) {
+      EXPECT_EQ(s->stamp, Time{0});
+      ++states;
+    }
+  }
+  EXPECT_EQ(states, 8u);  // f2 and l2, at 0, 100, 200 and 300 ms
+}
+
 }  // namespace
 }  // namespace row::conform

@@ -54,6 +54,13 @@ class Counterpart {
   /// @param peer the IUT's vehicle id.
   Counterpart(const scenario::Plan& plan, VehicleId peer, transport::Transport& transport, KitClock clock);
 
+  /// @brief The join, for an IUT started without an epoch (`row conform --start join`, docs/conformance.md): writes
+  /// each fake's initial state (stamp 0) every 100 ms of the clock until the IUT has reported ready
+  /// (`StepReport{peer, step 0}`: it holds every fake's initial state), at most `bound`; then calls `start`, which
+  /// makes the clock's current instant run time 0, and writes `ClockTick{0}`, whose arrival is the IUT's run time 0.
+  /// The IUT's states heard meanwhile are kept as arrivals at run time 0.
+  /// @return true when the IUT reported ready within `bound` (and the run has started).
+  bool join(Duration bound, const std::function<void()>& start);
   /// @brief Steps until the IUT's first VehicleState has arrived, at most `bound` of run time.
   /// @return true when it arrived.
   bool wait_for_peer(Duration bound);
@@ -105,6 +112,8 @@ class Counterpart {
 
  private:
   void publish_fakes();
+  /// Drains the transport; logs each arrival at `now_`. @return true when the IUT's ready report was among them.
+  bool drain_arrivals();
 
   scenario::Plan plan_;
   VehicleId peer_;
