@@ -10,11 +10,13 @@
 
 #include "children.hpp"
 #include "commands.hpp"
+#include "exit_codes.hpp"
 #include "fleet_run.hpp"
 #include "hosts_file.hpp"
 #include "option_checks.hpp"
 #include "plan_options.hpp"
 #include "row/core/strategy.hpp"
+#include "row/protocol/message_text.hpp"
 #include "row/trace/trace.hpp"
 #include "signals.hpp"
 
@@ -212,6 +214,18 @@ std::vector<trace::TraceEvent> events_of(const fleet::RunJudge& judge, const Fle
   return events;
 }
 
+/// `--watch`: the negotiation messages of step k, one line each on stderr, flushed (a test or a person waits on them).
+void watch_step(fleet::Step k, const std::vector<Message>& messages) {
+  for (const auto& m : messages) {
+    if (std::holds_alternative<VehicleState>(m) || std::holds_alternative<ClockTick>(m) ||
+        std::holds_alternative<StepReport>(m)) {
+      continue;
+    }
+    std::fprintf(stderr, "watch: step %lld: %s\n", static_cast<long long>(k), to_text(m).c_str());
+  }
+  std::fflush(stderr);
+}
+
 void print_trace_line(const std::string& path) {
   const auto read = trace::fingerprint_of_file(path);  // a stream: bounded memory however long the run
   if (const auto* t = std::get_if<trace::TraceFingerprint>(&read)) {
@@ -237,6 +251,7 @@ void add_fleet(CLI::App& app, Context& context) {
   struct Options {
     PlanOptions plan;
     bool quiet = false;
+    bool watch = false;
     bool no_spawn = false;
     std::string vendor_config;
     std::string trace;
@@ -251,6 +266,8 @@ void add_fleet(CLI::App& app, Context& context) {
   CLI::App* cmd = app.add_subcommand("fleet", "Run a scenario as a fleet of vehicle processes over DDS");
   o->plan.add_to(*cmd, true);
   cmd->add_flag("--quiet", o->quiet, "no progress line");
+  cmd->add_flag("--watch", o->watch, "print each negotiation message (intent, request, response, status) on stderr "
+                                     "as the fleet records it: `watch: step K: TEXT`");
   cmd->add_flag("--no-spawn", o->no_spawn,
                 "start no vehicle processes: they are started elsewhere (containers, other hosts) with `row vehicle`");
   cmd->add_option("--vendor-config", o->vendor_config, "a vendor XML file for the fleet's own participant");
@@ -284,7 +301,7 @@ void add_fleet(CLI::App& app, Context& context) {
               "line), bad scenario or set-up (docs/fleet.md).");
   cmd->callback([o, &context] {
     const auto& stop = install_stop_handlers();
-    context.exit_code = 2;
+    context.exit_code = to_int(ExitCode::usage);
     auto plan = o->plan.load("row fleet");
     if (!plan) return;
     // Vehicles read the same scenario file: the built-in one is written out for them.
@@ -364,6 +381,7 @@ void add_fleet(CLI::App& app, Context& context) {
         *plan, settings, stop,
         [&](fleet::Step k, const std::vector<Message>& messages) {
           for (const auto& m : messages) recorder->write(k, m);
+          if (o->watch) watch_step(k, messages);
           recorder->flush();  // a fleet killed mid-run leaves a trace readable up to its last released step
           judge.add_step(k, messages);
         },
@@ -379,18 +397,18 @@ void add_fleet(CLI::App& app, Context& context) {
     if (auto error = recorder->close()) std::fprintf(stderr, "row fleet: trace: %s\n", error->c_str());
     print_trace_line(trace_path);
     switch (r.end) {
-      case FleetResult::End::completed: context.exit_code = referee.collisions().empty() ? 0 : 1; break;
-      case FleetResult::End::interrupted: context.exit_code = 4; break;
-      case FleetResult::End::setup_error: context.exit_code = 2; break;
-      default: context.exit_code = 3; break;
+      case FleetResult::End::completed: context.exit_code = to_int(referee.collisions().empty() ? ExitCode::ok : ExitCode::failed); break;
+      case FleetResult::End::interrupted: context.exit_code = to_int(ExitCode::interrupted); break;
+      case FleetResult::End::setup_error: context.exit_code = to_int(ExitCode::usage); break;
+      default: context.exit_code = to_int(ExitCode::run_failed); break;
     }
     // Vehicles lost mid-run fail the run unless the scenario expected to lose them.
     const bool lost_unexpected = std::any_of(r.lost.begin(), r.lost.end(), [&](const fleet::LostVehicle& l) {
       return std::find(plan->expect.lost.begin(), plan->expect.lost.end(), l.id) == plan->expect.lost.end();
     });
     const bool exits_unexpected = r.vehicle_exits.size() > r.lost.size();
-    if (r.end == FleetResult::End::completed && (lost_unexpected || exits_unexpected)) context.exit_code = 3;
-    if (context.exit_code <= 1 && !unmet.empty()) context.exit_code = 5;
+    if (r.end == FleetResult::End::completed && (lost_unexpected || exits_unexpected)) context.exit_code = to_int(ExitCode::run_failed);
+    if (context.exit_code <= to_int(ExitCode::failed) && !unmet.empty()) context.exit_code = to_int(ExitCode::unmet);
   });
 }
 

@@ -250,15 +250,13 @@ TEST(FleetProcesses, AFrozenVehicleIsLostAndTheFleetEndsCleanly) {
 // ego stays in its lane and the reason (declined, peer_lost) is in the trace. Real time, so that the 3 s window is
 // 3 s on the wall clock (scenarios/kill-f2-in-window.textproto).
 void break_f2_in_the_window(int signal) {
-  Fleet fleet({g_options.scenarios + "/kill-f2-in-window.textproto", "--vendor=" + g_options.vendor});
+  Fleet fleet({g_options.scenarios + "/kill-f2-in-window.textproto", "--vendor=" + g_options.vendor, "--watch"});
   ASSERT_GT(fleet.pid(), 0);
   const auto kids = fleet.await_vehicles(2, seconds{20});
   ASSERT_EQ(kids.size(), 2U);
-  // Run time 0 is the fleet's Join line (real time starts after the join, docs/fleet.md); the request goes out at
-  // 0.1 s, the window closes at 3.1 s: 1.3 s after the line is about 1.2 s into the window, with 1.2 s of margin
-  // either side for a loaded machine.
-  ASSERT_TRUE(fleet.await_output("Join: all 2 vehicles ready", seconds{30})) << fleet.output();
-  std::this_thread::sleep_for(milliseconds{1300});
+  // In the window: the fleet has recorded the ego's request (sent at 0.1 s; recorded about two steps later), and
+  // the window closes at 3.1 s. A hang bound, not a timing: the kill follows the request line at once.
+  ASSERT_TRUE(fleet.await_output(": request ego->f2 #1 ", seconds{60})) << fleet.output();
   const pid_t f2 = vehicle_with_index(kids, 1);
   ASSERT_GT(f2, 0);
   ASSERT_EQ(::kill(f2, signal), 0);
