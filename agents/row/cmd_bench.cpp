@@ -17,6 +17,7 @@
 #include "bench/scale.hpp"
 #include "children.hpp"
 #include "commands.hpp"
+#include "exit_codes.hpp"
 #include "fleet_run.hpp"
 #include "option_checks.hpp"
 #include "plan_options.hpp"
@@ -61,7 +62,7 @@ int latency(const bench::LatencyOptions& o, bool json, const std::atomic<bool>& 
   launcher.stop_all();
   if (auto* why = std::get_if<std::string>(&measured)) {
     std::fprintf(stderr, "row bench latency: %s\n", why->c_str());
-    return 3;
+    return to_int(ExitCode::run_failed);
   }
   const auto& r = std::get<bench::LatencyResult>(measured);
   using bench::quantile;
@@ -83,7 +84,7 @@ int latency(const bench::LatencyOptions& o, bool json, const std::atomic<bool>& 
                 {"raw_unanswered", r.raw_unanswered}, {"negotiation_unanswered", r.negotiation_unanswered},
                 {"load_average_before", load_before}, {"load_average_after", load_now()},
                 {"cpus", bench::online_cpus()}});
-    return 0;
+    return to_int(ExitCode::ok);
   }
   std::printf("row bench latency: %s, %zu negotiations and %zu raw round trips, %d background vehicles at 20 Hz\n",
               r.vendor.c_str(), neg.size(), raw.size(), r.background);
@@ -97,7 +98,7 @@ int latency(const bench::LatencyOptions& o, bool json, const std::atomic<bool>& 
               ratio99, r.raw_unanswered, r.negotiation_unanswered);
   std::printf("  load average %.2f before, %.2f after, %d processors\n", load_before, load_now(),
               bench::online_cpus());
-  return 0;
+  return to_int(ExitCode::ok);
 }
 
 int scale(const bench::ScaleOptions& o, bool json, const std::atomic<bool>& stop) {
@@ -107,7 +108,7 @@ int scale(const bench::ScaleOptions& o, bool json, const std::atomic<bool>& stop
   launcher.stop_all();
   if (auto* why = std::get_if<std::string>(&measured)) {
     std::fprintf(stderr, "row bench scale: %s\n", why->c_str());
-    return 3;
+    return to_int(ExitCode::run_failed);
   }
   const auto& r = std::get<bench::ScaleResult>(measured);
   const nlohmann::json discovery = r.discovery_s ? nlohmann::json(*r.discovery_s) : nlohmann::json(nullptr);
@@ -179,7 +180,7 @@ int lockstep(const LockstepOptions& o, bool json, const std::atomic<bool>& stop)
   const auto plan = options.load("row bench lockstep");
   if (!plan) {
     std::filesystem::remove_all(scratch);
-    return 2;
+    return to_int(ExitCode::usage);
   }
   FleetSettings settings;
   settings.vehicle_args = options.as_args();
@@ -193,7 +194,7 @@ int lockstep(const LockstepOptions& o, bool json, const std::atomic<bool>& stop)
   std::filesystem::remove_all(scratch);
   if (r.end != FleetResult::End::completed || !times.speedup(plan->step)) {
     std::fprintf(stderr, "row bench lockstep: the fleet did not complete: %s\n", r.why.c_str());
-    return 3;
+    return to_int(ExitCode::run_failed);
   }
   bench::LockstepResult out;
   out.vehicles = static_cast<int>(plan->vehicles.size());
@@ -215,7 +216,7 @@ int lockstep(const LockstepOptions& o, bool json, const std::atomic<bool>& stop)
                 {"step_wall_max_ms", out.step_wall_max_ms},
                 {"load_average_before", load_before}, {"load_average_after", load_now()},
                 {"cpus", bench::online_cpus()}});
-    return 0;
+    return to_int(ExitCode::ok);
   }
   std::printf("row bench lockstep: %s, %d vehicle processes, %lld steps of %.3f s (%.1f s simulated)\n",
               o.vendor.c_str(), out.vehicles, static_cast<long long>(out.steps), to_seconds(plan->step),
@@ -227,7 +228,7 @@ int lockstep(const LockstepOptions& o, bool json, const std::atomic<bool>& stop)
   std::printf("  start-up (processes, discovery, join) %.2f s; the whole run %.2f s wall\n", out.startup_wall_s,
               out.total_wall_s);
   std::printf("  load average %.2f before, %.2f after\n", load_before, load_now());
-  return 0;
+  return to_int(ExitCode::ok);
 }
 
 }  // namespace

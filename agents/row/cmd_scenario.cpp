@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "exit_codes.hpp"
 #include "row/scenario/scenario.hpp"
 
 namespace row::cli {
@@ -138,12 +139,12 @@ void add_scenario(CLI::App& app, Context& context) {
                "inproc vendor, mixed vendors, or a vendor other than Cyclone DDS without --vendor-config.");
   cmd->require_subcommand(1);
   check->callback([files, &context] {
-    context.exit_code = 0;
+    context.exit_code = to_int(ExitCode::ok);
     for (const auto& f : *files) {
       auto loaded = scenario::load(f);
       if (auto* problems = std::get_if<std::vector<scenario::Problem>>(&loaded)) {
         for (const auto& p : *problems) std::cerr << to_string(p) << '\n';
-        context.exit_code = 1;
+        context.exit_code = to_int(ExitCode::failed);
         continue;
       }
       const auto& plan = std::get<scenario::Plan>(loaded);
@@ -158,7 +159,7 @@ void add_scenario(CLI::App& app, Context& context) {
     auto loaded = scenario::load(compose->file);
     if (auto* problems = std::get_if<std::vector<scenario::Problem>>(&loaded)) {
       for (const auto& p : *problems) std::cerr << to_string(p) << '\n';
-      context.exit_code = 1;
+      context.exit_code = to_int(ExitCode::failed);
       return;
     }
     const auto& plan = std::get<scenario::Plan>(loaded);
@@ -166,11 +167,11 @@ void add_scenario(CLI::App& app, Context& context) {
     const auto problems = compose_problems(plan, *compose);
     for (const auto& p : problems) std::cerr << "row scenario compose: " << compose->file << ": " << p << '\n';
     if (!problems.empty()) {
-      context.exit_code = 2;
+      context.exit_code = to_int(ExitCode::usage);
       return;
     }
     std::cout << compose_yaml(plan, *compose);
-    context.exit_code = 0;
+    context.exit_code = to_int(ExitCode::ok);
   });
 }
 

@@ -158,6 +158,14 @@ class RealtimeLiveness {
   std::map<VehicleId, Time> last_heard_;
 };
 
+/// @return whether a vehicle ended as a vehicle may: ran to the end, with or without its lane change.
+bool lane_change_outcome(const ChildExit& e) {
+  using fleet::VehicleExit;
+  return e.signal == 0 && (e.code == static_cast<int>(VehicleExit::ok) ||
+                           e.code == static_cast<int>(VehicleExit::merge_not_completed) ||
+                           e.code == static_cast<int>(VehicleExit::merge_aborted));
+}
+
 // Real time: no clock master. Step k is released once the wall clock is two steps and a grace period past it,
 // with whatever arrived; the run ends a second after its last step.
 void run_realtime_observer(const scenario::Plan& plan, const FleetSettings& settings, const std::atomic<bool>& stop,
@@ -218,7 +226,7 @@ void run_realtime_observer(const scenario::Plan& plan, const FleetSettings& sett
     }
     for (const auto& e : children.poll()) {
       liveness.forget(e.name);
-      if (e.code == 0 || e.code == 10 || e.code == 11) continue;
+      if (lane_change_outcome(e)) continue;
       if (e.signal != 0) {  // killed after the join: lost; in real time the others just stop hearing it
         lose(e.name, std::max<fleet::Step>(next, 0), "exited: " + e.describe());
         note_exit(result, e, run_time);
@@ -258,7 +266,6 @@ bool starts(const FleetSettings& settings, std::size_t i) {
   return std::find(own.begin(), own.end(), i) != own.end();
 }
 
-bool lane_change_outcome(const ChildExit& e) { return e.code == 0 || e.code == 10 || e.code == 11; }
 
 /// Starts this host's vehicles, one every settings.spawn_interval (all at once when it is zero or the run is real
 /// time): call start_due() from the supervision loop.
@@ -547,7 +554,7 @@ FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings,
   for (auto& e : children.end_all(std::chrono::milliseconds{2000})) exits.push_back(e);
   for (const auto& e : exits) {
     // Exit codes 10/11 say how a merging vehicle's lane change ended: the summary reports that, not a failure.
-    if (e.code == 0 || e.code == 10 || e.code == 11) continue;
+    if (lane_change_outcome(e)) continue;
     if (result.end != FleetResult::End::completed && e.signal == SIGKILL) continue;  // we ended it
     note_exit(result, e, fleet::step_time(result.steps, plan.step));  // seen after the run's last released step
   }
