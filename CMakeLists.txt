@@ -20,13 +20,41 @@ set(SANITIZER "" CACHE STRING "Sanitizers to build with: address, undefined, or 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(warnings)
 include(sanitizers)
-include(fuzz)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# The layers above the core read files (Protobuf), a command line (CLI11) and JSON: without those packages only the
+# core is built (ROW_CORE_ONLY), which needs Eigen alone (and GTest for its tests).
+find_package(Protobuf QUIET)
+find_package(CLI11 QUIET)
+find_package(nlohmann_json 3 QUIET)
+set(_row_core_only_default OFF)
+if(NOT (Protobuf_FOUND AND CLI11_FOUND AND nlohmann_json_FOUND))
+  set(_row_core_only_default ON)
+endif()
+option(ROW_CORE_ONLY "Build only the sans-I/O core (model, protocol, vehicle, faults) and the in-process world (sim)"
+       ${_row_core_only_default})
+if(ROW_CORE_ONLY)
+  message(STATUS "row: ROW_CORE_ONLY: building row::model, row::protocol, row::vehicle, row::faults, row::sim and "
+                 "their tests (Protobuf, CLI11 or nlohmann-json not found, or asked for)")
+  set(ROW_WITH_CYCLONEDDS OFF)
+  set(ROW_WITH_FASTDDS OFF)
+endif()
+include(fuzz)  # before the first target: a ROW_FUZZ build instruments every target
 
+# The layers, lowest first (scripts/check-layers holds the include rule that the link graph below keeps).
 add_subdirectory(src/io)
-add_subdirectory(src/core)
+add_subdirectory(src/model)
+add_subdirectory(src/protocol)
+add_subdirectory(src/vehicle)
+add_subdirectory(src/faults)
 add_subdirectory(src/sim)
+if(ROW_CORE_ONLY)
+  if(BUILD_TESTING)
+    enable_testing()
+    add_subdirectory(tests)
+  endif()
+  return()
+endif()
 add_subdirectory(src/transport)
 add_subdirectory(src/scenario)
 add_subdirectory(src/fleet)

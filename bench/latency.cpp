@@ -7,7 +7,7 @@
 
 #include "bench/monotonic.hpp"
 #include "bench/raw_pingpong.hpp"
-#include "row/core/params.hpp"
+#include "row/model/params.hpp"
 #include "row/protocol/requester.hpp"
 #include "row/transport/transport.hpp"
 

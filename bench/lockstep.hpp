@@ -12,7 +12,7 @@
 #include <optional>
 #include <vector>
 
-#include "row/core/time.hpp"
+#include "row/model/time.hpp"
 
 namespace row::bench {
 

@@ -4,7 +4,7 @@
 
 #include <time.h>
 
-#include "row/core/time.hpp"
+#include "row/model/time.hpp"
 
 namespace row::bench {
 

@@ -21,7 +21,7 @@ if(ROW_FUZZ)
 endif()
 
 # The targets link the project's libraries by their ALIAS names, which CMake resolves once every directory is read.
-if(BUILD_TESTING)
+if(BUILD_TESTING AND NOT ROW_CORE_ONLY)  # the decoders need the scenario and trace layers
   enable_testing()
   add_subdirectory(${PROJECT_SOURCE_DIR}/tests/fuzz ${PROJECT_BINARY_DIR}/tests/fuzz)
 endif()

@@ -18,9 +18,33 @@ function(row_add_test name source)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT 120)
 endfunction()
 
-add_subdirectory(core)
+# The include rule of the layers (scripts/check-layers): no include crosses a layer the wrong way.
+add_test(NAME layers.include_rule COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-layers ${PROJECT_SOURCE_DIR})
+set_tests_properties(layers.include_rule PROPERTIES LABELS core TIMEOUT 60)
+add_test(NAME layers.include_rule_refuses_an_upward_include
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers/refuses_upward_include.sh ${PROJECT_SOURCE_DIR}/scripts/check-layers)
+set_tests_properties(layers.include_rule_refuses_an_upward_include PROPERTIES LABELS core TIMEOUT 60)
+# The core configures without the packages of the layers above it (Protobuf, CLI11, nlohmann-json, the DDS vendors):
+# they are hidden from find_package, and the configure must choose ROW_CORE_ONLY by itself.
+if(NOT ROW_CORE_ONLY AND NOT ROW_FUZZ)
+  set(_core_only ${PROJECT_BINARY_DIR}/core-only-configure)
+  add_test(NAME layers.core_only_configures
+           COMMAND sh -c "rm -rf '${_core_only}' && '${CMAKE_COMMAND}' -S '${PROJECT_SOURCE_DIR}' -B '${_core_only}' \
+                   -DROW_WITH_CYCLONEDDS=OFF -DROW_WITH_FASTDDS=OFF -DCMAKE_DISABLE_FIND_PACKAGE_Protobuf=ON \
+                   -DCMAKE_DISABLE_FIND_PACKAGE_CLI11=ON -DCMAKE_DISABLE_FIND_PACKAGE_nlohmann_json=ON; \
+                   code=$?; rm -rf '${_core_only}'; exit $code")
+  set_tests_properties(layers.core_only_configures PROPERTIES LABELS core TIMEOUT 120
+                       PASS_REGULAR_EXPRESSION "row: ROW_CORE_ONLY: building"
+                       FAIL_REGULAR_EXPRESSION "CMake Error;Configuring incomplete")
+endif()
+
+add_subdirectory(model)
 add_subdirectory(protocol)
+add_subdirectory(vehicle)
 add_subdirectory(sim)
+if(ROW_CORE_ONLY)
+  return()
+endif()
 # A ROW_FUZZ build (scripts/test-fuzz: clang, every target with ASan+UBSan) holds the unit tests of the core, the
 # protocol, the simulator and the in-process fleet, and the fuzz targets (cmake/fuzz.cmake): nothing that starts a
 # `row` process or needs a DDS vendor, so every test of that build runs under the sanitizers.
@@ -36,7 +60,7 @@ add_subdirectory(scenario)
 add_subdirectory(trace)
 add_subdirectory(security)
 add_subdirectory(experiment)
-add_subdirectory(model)
+add_subdirectory(spin)
 add_subdirectory(scenarios)
 add_subdirectory(multihost)
 add_subdirectory(conform)

@@ -7,7 +7,7 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "option_checks.hpp"
-#include "row/core/areas.hpp"
+#include "row/model/areas.hpp"
 
 namespace row::cli {
 namespace {

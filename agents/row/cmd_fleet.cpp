@@ -15,7 +15,7 @@
 #include "hosts_file.hpp"
 #include "option_checks.hpp"
 #include "plan_options.hpp"
-#include "row/core/strategy.hpp"
+#include "row/vehicle/strategy.hpp"
 #include "row/protocol/message_text.hpp"
 #include "row/trace/trace.hpp"
 #include "signals.hpp"

@@ -33,7 +33,7 @@
 #include "plan_options.hpp"
 #include "row/protocol/messages.hpp"
 #include "row/scenario/scenario.hpp"
-#include "row/transport/validation.hpp"
+#include "row/protocol/validation.hpp"
 
 extern char** environ;
 
@@ -168,7 +168,7 @@ std::string permissions_xml(const std::string& id, std::chrono::system_clock::ti
 
 /// @return a reason when `id` is not a vehicle id (the transport's rule), or nullopt.
 std::optional<std::string> id_problem(const std::string& id, const char* what) {
-  if (transport::valid_vehicle_id(id)) return std::nullopt;
+  if (valid_vehicle_id(id)) return std::nullopt;
   const std::string shown = id.size() <= 40 ? id : id.substr(0, 40) + "...";
   return std::string(what) + " '" + shown + "' is not a vehicle id (1..31 of [A-Za-z0-9_-])";
 }

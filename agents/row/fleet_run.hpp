@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "row/core/referee.hpp"
+#include "row/vehicle/referee.hpp"
 #include "row/fleet/clock_master.hpp"
 #include "row/fleet/inproc_run.hpp"
 #include "row/fleet/run_judge.hpp"

@@ -5,9 +5,9 @@
 
 #include <memory>
 
-#include "row/core/areas.hpp"
-#include "row/core/gap_acceptance.hpp"
-#include "row/core/strategy.hpp"
+#include "row/model/areas.hpp"
+#include "row/model/gap_acceptance.hpp"
+#include "row/vehicle/strategy.hpp"
 
 namespace row {
 namespace {

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "row/core/areas.hpp"
-#include "row/core/params.hpp"
+#include "row/model/areas.hpp"
+#include "row/model/params.hpp"
 
 namespace row::conform {
 namespace {

@@ -3,8 +3,8 @@
 #include <map>
 #include <utility>
 
-#include "row/core/params.hpp"
-#include "row/faults/fault_agent.hpp"
+#include "row/model/params.hpp"
+#include "row/faults/fault_agents.hpp"
 
 namespace row::faults {
 

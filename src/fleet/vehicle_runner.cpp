@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "row/faults/fault_agents.hpp"
 #include "row/protocol/message_text.hpp"
 
 namespace row::fleet {
@@ -37,7 +38,8 @@ LockstepVehicle::LockstepVehicle(const scenario::Plan& plan, std::size_t index, 
       index_(index),
       transport_(transport),
       options_(options),
-      vehicle_(plan.vehicles[index].setup, plan.params, Rng(plan.vehicles[index].seed)),
+      fault_(make_fault_agent(plan.vehicles[index].setup.fault, plan.vehicles[index].setup.id, plan.params)),
+      vehicle_(plan.vehicles[index].setup, plan.params, Rng(plan.vehicles[index].seed), fault_.get()),
       inbox_(plan.step) {
   if (plan.channel_faults.any()) {
     channel_.emplace(plan.channel_faults, scenario::channel_seed(plan.vehicles[index].seed), plan.step);

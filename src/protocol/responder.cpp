@@ -1,6 +1,6 @@
 #include "row/protocol/responder.hpp"
 
-#include "row/core/areas.hpp"
+#include "row/model/areas.hpp"
 
 namespace row {
 

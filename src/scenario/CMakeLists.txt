@@ -14,5 +14,5 @@ set_target_properties(row_scenario_proto PROPERTIES POSITION_INDEPENDENT_CODE ON
 
 add_library(row_scenario STATIC scenario.cpp scenario_parts.cpp)
 add_library(row::scenario ALIAS row_scenario)
-target_link_libraries(row_scenario PUBLIC row::sim PRIVATE row_scenario_proto row::transport_base row_transport row::io)
+target_link_libraries(row_scenario PUBLIC row::sim PRIVATE row_scenario_proto row::io)
 row_set_warnings(row_scenario)

@@ -11,12 +11,12 @@
 #include <set>
 #include <sstream>
 
-#include "row/core/areas.hpp"
+#include "row/model/areas.hpp"
 #include "row/io/input_file.hpp"
 #include "row/scenario.pb.h"
 #include "scenario_parts.hpp"
 #include "row/sim/traffic.hpp"
-#include "row/transport/validation.hpp"
+#include "row/protocol/validation.hpp"
 
 namespace row::scenario {
 namespace {
@@ -176,7 +176,7 @@ void check_overlaps(const Plan& plan, const std::vector<int>& lines, const std::
 
 constexpr LaneIndex kLaneCount = 4;  // L0..L3 (Fig 11); the seam's validation allows the same
 // Positions the seam accepts: a vehicle beyond would have every state refused as out_of_range.
-const double kMaxAbsPosition = transport::ValidationLimits{}.max_abs_position_m;
+const double kMaxAbsPosition = ValidationLimits{}.max_abs_position_m;
 
 }  // namespace
 
@@ -242,7 +242,7 @@ PlanOrProblems parse(const std::string& text, const std::string& file, const Ove
   const Params& p = plan.params;
   std::set<std::string> ids;
   auto check_vehicle = [&](const VehicleSetup& v, int line) {
-    if (!transport::valid_vehicle_id(v.id)) problem(line, "vehicle id '" + v.id + "' is not 1..31 of [A-Za-z0-9_-]");
+    if (!valid_vehicle_id(v.id)) problem(line, "vehicle id '" + v.id + "' is not 1..31 of [A-Za-z0-9_-]");
     if (!ids.insert(v.id).second) problem(line, "vehicle id '" + v.id + "' is used twice");
     if (v.lane < 0 || v.lane >= kLaneCount) problem(line, "lane " + std::to_string(v.lane) + " is not 0..3");
     if (!speed_in_range(v.speed_mps, p) || !speed_in_range(v.desired_speed_mps, p)) {

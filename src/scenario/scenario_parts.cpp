@@ -3,7 +3,7 @@
 #include <cmath>
 #include <set>
 
-#include "row/core/areas.hpp"
+#include "row/model/areas.hpp"
 
 namespace row::scenario::detail {
 namespace {
@@ -44,12 +44,12 @@ std::optional<std::string> fault_of(const pb::Fault& in, const Params& p, FaultS
   return std::nullopt;
 }
 
-std::optional<std::string> channel_fault_of(const pb::ChannelFault& in, transport::ChannelFaults& out) {
+std::optional<std::string> channel_fault_of(const pb::ChannelFault& in, ChannelFaults& out) {
   if (!probability(in.drop()) || !probability(in.duplicate()) || !probability(in.reorder())) {
     return "channel fault probabilities must lie in [0, 1]";
   }
   if (!time_ok(in.delay_s())) return "channel fault delay_s must lie in [0, 3600]";
-  transport::TopicFaults f;
+  TopicFaults f;
   f.drop = in.drop();
   f.duplicate = in.duplicate();
   f.reorder = in.reorder();
@@ -58,7 +58,7 @@ std::optional<std::string> channel_fault_of(const pb::ChannelFault& in, transpor
     for (auto& t : out.topics) t = f;
     return std::nullopt;
   }
-  const auto topic = transport::faultable_topic(in.topic());
+  const auto topic = faultable_topic(in.topic());
   if (!topic) {
     return "channel fault topic '" + in.topic() +
            "' is not vehicle_state, merge_intent, merge_request, merge_response, merge_status or *";

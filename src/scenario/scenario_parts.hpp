@@ -11,7 +11,7 @@ namespace row::scenario::detail {
 /// @return a problem with `in`, or fills `out`.
 std::optional<std::string> fault_of(const pb::Fault& in, const Params& p, FaultSetup& out);
 /// @return a problem with the i-th block, or fills `out`.
-std::optional<std::string> channel_fault_of(const pb::ChannelFault& in, transport::ChannelFaults& out);
+std::optional<std::string> channel_fault_of(const pb::ChannelFault& in, ChannelFaults& out);
 Expectations expectations_of(const pb::Expect& in);
 /// @return every vehicle id the expectations name that `plan` does not have.
 std::vector<std::string> unknown_ids(const Expectations& e, const Plan& plan);

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <string>
 
-#include "row/core/areas.hpp"
+#include "row/model/areas.hpp"
 
 namespace row::sim {
 

@@ -2,13 +2,14 @@
 
 #include <algorithm>
 
+#include "row/faults/fault_agents.hpp"
 #include "row/protocol/message_text.hpp"
 
 namespace row::sim {
 
 /// One vehicle's own view when channel faults are set: what its channel let through.
 struct World::Receiver {
-  transport::FaultyChannel channel;
+  FaultyChannel channel;
   Perception perceived;
 };
 
@@ -18,7 +19,8 @@ World::World(World&&) noexcept = default;
 World& World::operator=(World&&) noexcept = default;
 
 Vehicle& World::add(const VehicleSetup& setup, Rng rng, std::uint64_t channel_seed) {
-  vehicles_.push_back(std::make_unique<Vehicle>(setup, params_, rng));
+  fault_agents_.push_back(make_fault_agent(setup.fault, setup.id, params_));
+  vehicles_.push_back(std::make_unique<Vehicle>(setup, params_, rng, fault_agents_.back().get()));
   Vehicle& v = *vehicles_.back();
   perception_[setup.id] = Perceived{v.state(), false};
   slots_.clear();  // an id inserted in order moves the later entries
@@ -26,7 +28,7 @@ Vehicle& World::add(const VehicleSetup& setup, Rng rng, std::uint64_t channel_se
     slots_.push_back(static_cast<std::size_t>(perception_.find(other->setup().id) - perception_.begin()));
   }
   if (faults_.any()) {
-    receivers_.push_back(Receiver{transport::FaultyChannel(faults_, channel_seed, step_), {}});
+    receivers_.push_back(Receiver{FaultyChannel(faults_, channel_seed, step_), {}});
     for (auto& r : receivers_) {
       for (const auto& other : vehicles_) r.perceived[other->setup().id] = Perceived{other->state(), false};
     }
@@ -91,7 +93,7 @@ void World::step() {
   std::vector<Message>& arrived = arrived_;
   arrived.clear();
   for (auto& m : in_flight_) {
-    if (const auto refusal = transport::validate(m, now_, transport::ValidationLimits{})) {
+    if (const auto refusal = validate(m, now_, ValidationLimits{})) {
       ++refused_[static_cast<std::size_t>(*refusal)];
     } else {
       arrived.push_back(std::move(m));

@@ -18,6 +18,6 @@ add_library(row_trace STATIC
   trace_codec.cpp trace_check.cpp trace_writer.cpp trace_reader.cpp trace_digest.cpp
   summary.cpp blame.cpp plot_scene.cpp plot_script.cpp)
 add_library(row::trace ALIAS row_trace)
-target_link_libraries(row_trace PUBLIC row::core PRIVATE row_trace_proto row::io)
+target_link_libraries(row_trace PUBLIC row::vehicle PRIVATE row_trace_proto row::io)
 set_target_properties(row_trace PROPERTIES POSITION_INDEPENDENT_CODE ON)
 row_set_warnings(row_trace)

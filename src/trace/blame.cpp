@@ -7,7 +7,7 @@
 namespace row::trace {
 namespace {
 
-// As the referee judges (row/core/referee.hpp): a violation counts against a collision when one of the two
+// As the referee judges (row/vehicle/referee.hpp): a violation counts against a collision when one of the two
 // colliding vehicles committed it.
 bool committed_by_either(const TraceEvent& violation, const TraceEvent& collision) {
   return !violation.vehicle.empty() && (violation.vehicle == collision.vehicle || violation.vehicle == collision.other);

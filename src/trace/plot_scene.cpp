@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <map>
 
-#include "row/core/areas.hpp"
-#include "row/core/perception.hpp"
+#include "row/model/areas.hpp"
+#include "row/vehicle/perception.hpp"
 
 namespace row::trace::plot {
 namespace {

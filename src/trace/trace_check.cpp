@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <set>
 
-#include "row/transport/validation.hpp"
+#include "row/protocol/validation.hpp"
 #include "trace_codec.hpp"
 
 namespace row::trace::codec {
@@ -57,8 +57,8 @@ std::optional<std::string> number_problem(const char* what, double x) {
   if (std::isfinite(x)) return std::nullopt;
   return std::string(what) + " is not finite";
 }
-/// The seam's physical bounds (row::transport::ValidationLimits): a trace holds no value the seam would refuse.
-const transport::ValidationLimits physical{};
+/// The seam's physical bounds (row::ValidationLimits): a trace holds no value the seam would refuse.
+const ValidationLimits physical{};
 
 std::string number_text(double x) {
   char buf[32];

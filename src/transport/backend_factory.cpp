@@ -8,7 +8,7 @@
 
 #include "row/io/input_file.hpp"
 
-#include "row/transport/validation.hpp"
+#include "row/protocol/validation.hpp"
 
 #ifdef ROW_HAVE_CYCLONEDDS
 #include "cyclonedds/cyclonedds_backend.hpp"

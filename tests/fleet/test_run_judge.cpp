@@ -6,7 +6,7 @@
 //   L1                               [ego ->]
 #include <gtest/gtest.h>
 
-#include "row/core/areas.hpp"
+#include "row/model/areas.hpp"
 #include "row/fleet/run_judge.hpp"
 
 namespace row::fleet {

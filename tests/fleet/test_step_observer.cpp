@@ -8,7 +8,7 @@
 // the referee saw two t4 one step apart. One that comes before the drop made a step look complete early.
 #include <gtest/gtest.h>
 
-#include "row/core/referee.hpp"
+#include "row/vehicle/referee.hpp"
 #include "row/fleet/clock_master.hpp"
 #include "row/fleet/step_observer.hpp"
 

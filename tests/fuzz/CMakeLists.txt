@@ -1,5 +1,5 @@
 # Fuzz targets, one per place where outside bytes become the project's values (docs/fuzzing.md):
-#   validation   an incoming sample, field by field, through the seam's validation (row::transport::validate)
+#   validation   an incoming sample, field by field, through the seam's validation (row::validate)
 #   scenario     a scenario file's text through row::scenario::parse
 #   trace        a trace file's bytes through row::trace::parse_trace, then summary, blame and plot
 # Each has a seed corpus of real files in corpus/<target>/ (crash regressions included, named regress-*).

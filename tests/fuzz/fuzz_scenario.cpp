@@ -13,7 +13,7 @@
 
 #include "fuzz_input.hpp"
 #include "row/scenario/scenario.hpp"
-#include "row/transport/validation.hpp"
+#include "row/protocol/validation.hpp"
 
 namespace {
 
@@ -60,7 +60,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   ROW_FUZZ_CHECK(plan.domain_id >= 0 && plan.domain_id <= 232);
   std::set<std::string> ids;
   for (const auto& v : plan.vehicles) {
-    ROW_FUZZ_CHECK(row::transport::valid_vehicle_id(v.setup.id));
+    ROW_FUZZ_CHECK(row::valid_vehicle_id(v.setup.id));
     ROW_FUZZ_CHECK(ids.insert(v.setup.id).second);
     ROW_FUZZ_CHECK(v.setup.lane >= 0 && v.setup.lane < 4);
     ROW_FUZZ_CHECK(std::isfinite(v.setup.position_m) && std::isfinite(v.setup.speed_mps));

@@ -1,4 +1,4 @@
-// Fuzz target: incoming samples through the seam's validation (include/row/transport/validation.hpp).
+// Fuzz target: incoming samples through the seam's validation (include/row/protocol/validation.hpp).
 //
 // The core-only build has no CDR decoder that runs without a DDS participant, so the sample is built from the
 // fuzzer's bytes field by field (sample_fields.hpp), as an adapter fills the project's message values from a
@@ -20,7 +20,7 @@
 #include "sample_fields.hpp"
 #include "row/protocol/message_text.hpp"
 #include "row/trace/trace.hpp"
-#include "row/transport/validation.hpp"
+#include "row/protocol/validation.hpp"
 
 namespace {
 
@@ -35,17 +35,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   row::fuzz::FuzzInput in(data, size);
   const row::Time now = row::fuzz::receiver_time(in);
   const row::Message message = row::fuzz::decode_sample(in);
-  const row::transport::ValidationLimits limits;
+  const row::ValidationLimits limits;
 
-  const auto refusal = row::transport::validate(message, now, limits);
-  ROW_FUZZ_CHECK(refusal == row::transport::validate(message, now, limits));
+  const auto refusal = row::validate(message, now, limits);
+  ROW_FUZZ_CHECK(refusal == row::validate(message, now, limits));
   if (refusal) {
-    ROW_FUZZ_CHECK(std::string(row::transport::to_string(*refusal)) != "unknown");
+    ROW_FUZZ_CHECK(std::string(row::to_string(*refusal)) != "unknown");
     return 0;
   }
 
   // Accepted: what the core may now assume.
-  ROW_FUZZ_CHECK(topic_of(message) == row::Topic::clock_tick || row::transport::valid_vehicle_id(sender_of(message)));
+  ROW_FUZZ_CHECK(topic_of(message) == row::Topic::clock_tick || row::valid_vehicle_id(sender_of(message)));
   if (const auto* s = std::get_if<row::VehicleState>(&message)) ROW_FUZZ_CHECK(finite_state(*s));
   if (const auto* r = std::get_if<row::MergeRequest>(&message)) ROW_FUZZ_CHECK(std::isfinite(r->gap_m) && r->from != r->to);
   ROW_FUZZ_CHECK(!row::to_text(message).empty());

@@ -1,50 +1,5 @@
-# The spin model of the negotiation protocol (docs/protocol.md, "The model"). Every check runs spin -a and pan in a
-# folder of its own under this build folder; nothing is generated in the source tree.
-find_program(ROW_SPIN spin)
-find_program(ROW_PAN_CC NAMES cc gcc clang)
-if(NOT ROW_SPIN OR NOT ROW_PAN_CC)
-  message(STATUS "spin or a C compiler not found: the model checks are not registered")
-  return()
-endif()
-
-set(ROW_MODEL ${CMAKE_CURRENT_SOURCE_DIR}/negotiation.pml)
-
-# Fault bounds of each check (see negotiation.pml): the channel alone, the environment alone, and a mix.
-set(ROW_MODEL_CHANNEL -DMAX_LOSS=2 -DMAX_DUP=1 -DMAX_DELAY=1 -DMAX_STREAM_LOSS=0 -DMAX_GAP_LOSS=0 -DMAX_F2_MOVES=0)
-set(ROW_MODEL_ENVIRONMENT -DMAX_LOSS=0 -DMAX_DUP=0 -DMAX_DELAY=0 -DMAX_STREAM_LOSS=1 -DMAX_GAP_LOSS=1 -DMAX_F2_MOVES=1)
-set(ROW_MODEL_MIXED -DMAX_LOSS=1 -DMAX_DUP=0 -DMAX_DELAY=1 -DMAX_STREAM_LOSS=1 -DMAX_GAP_LOSS=0 -DMAX_F2_MOVES=1)
-
-# row_model_check(<name> EXPECT pass|violation [PROPERTY <assertion tag>] DEFINES <-D...>...)
-function(row_model_check name)
-  cmake_parse_arguments(ARG "" "EXPECT;PROPERTY" "DEFINES" ${ARGN})
-  string(REPLACE ";" "\\;" defines "${ARG_DEFINES}")
-  set(args -DSPIN=${ROW_SPIN} -DPAN_CC=${ROW_PAN_CC} -DMODEL=${ROW_MODEL}
-           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${name} -DEXPECT=${ARG_EXPECT} "-DDEFINES=${defines}")
-  if(ARG_PROPERTY)
-    list(APPEND args -DPROPERTY=${ARG_PROPERTY})
-  endif()
-  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} ${args} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_spin.cmake)
-  set_tests_properties(${name} PROPERTIES LABELS model TIMEOUT 300)
-endfunction()
-
-# The model as implemented (a busy reject does not refuse f2: -DBUSY_RETRY, src/core/new_strategy.cpp): every
-# property holds, the FCFS winner's P5b included.
-row_model_check(model_protocol_channel EXPECT pass DEFINES ${ROW_MODEL_CHANNEL} -DBUSY_RETRY -DCHECK_P5B)
-row_model_check(model_protocol_environment EXPECT pass DEFINES ${ROW_MODEL_ENVIRONMENT} -DBUSY_RETRY)
-row_model_check(model_protocol_mixed EXPECT pass DEFINES ${ROW_MODEL_MIXED} -DBUSY_RETRY -DCHECK_P5B)
-row_model_check(model_protocol_give_up EXPECT pass DEFINES ${ROW_MODEL_CHANNEL} -DBUSY_RETRY -DGIVE_UP=6)
-
-# Deliberately broken variants: the check passes only if spin finds the named property violated.
-row_model_check(model_broken_acquiesce EXPECT violation PROPERTY P3_acquiesce_fresh
-                DEFINES ${ROW_MODEL_MIXED} -DBROKEN_ACQUIESCE)
-row_model_check(model_broken_busy EXPECT violation PROPERTY P1_one_owner DEFINES ${ROW_MODEL_CHANNEL} -DBROKEN_BUSY)
-row_model_check(model_broken_tie EXPECT violation PROPERTY P5_fcfs DEFINES ${ROW_MODEL_CHANNEL} -DBROKEN_TIE -DNO_P1)
-row_model_check(model_broken_tie_two_owners EXPECT violation PROPERTY P1_one_owner
-                DEFINES ${ROW_MODEL_CHANNEL} -DBROKEN_TIE)
-row_model_check(model_broken_recheck EXPECT violation PROPERTY P2_consent_no_forbidden
-                DEFINES ${ROW_MODEL_ENVIRONMENT} -DBROKEN_RECHECK)
-
-# The implementation before the model's first finding (a busy reject refused f2 for good): the FCFS winner can
-# be shut out.
-row_model_check(model_broken_busy_refusal EXPECT violation PROPERTY P5b_fcfs_winner
-                DEFINES ${ROW_MODEL_CHANNEL} -DCHECK_P5B)
+# row::model: one test file per module.
+row_add_test(test_params test_params.cpp LIBS row::model)
+row_add_test(test_areas test_areas.cpp LIBS row::model)
+row_add_test(test_gap_acceptance test_gap_acceptance.cpp LIBS row::model)
+row_add_test(test_random test_random.cpp LIBS row::model)

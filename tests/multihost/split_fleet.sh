@@ -14,7 +14,7 @@
 #        merging vehicle, so that the cut leaves a lost vehicle beside one that still has to merge.
 # 3. The same, with host 2's link taken down at the bridge once the run is under way: part 0 must report exactly
 #    host 2's vehicles lost, go on without them to the end, and see no right-of-way violation and no collision;
-#    in particular no move into a lost vehicle's area (judged at its last state and speed, row/core/referee.hpp):
+#    in particular no move into a lost vehicle's area (judged at its last state and speed, row/vehicle/referee.hpp):
 #    the count is printed.
 # Every process runs under `timeout` and is ended by its pid; the namespaces, their veths and bridge, and the temp
 # dir are removed on every exit path. Not root, or no `ip`: exit 77 (skipped).

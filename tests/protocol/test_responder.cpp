@@ -1,7 +1,7 @@
 // V_f2's side: one answer per request, duplicates answered alike, requests to others ignored, one owner at a time.
 #include <gtest/gtest.h>
 
-#include "row/core/areas.hpp"
+#include "row/model/areas.hpp"
 #include "row/protocol/responder.hpp"
 
 namespace row {

@@ -12,7 +12,7 @@
 
 #include "row/trace.pb.h"
 
-#include "row/core/referee.hpp"
+#include "row/vehicle/referee.hpp"
 #include "row/sim/merge_trial.hpp"
 #include "row/trace/trace.hpp"
 

@@ -1,4 +1,3 @@
-row_add_test(test_validation test_validation.cpp LIBS row::transport)
 # The queue between the vendor threads and the vehicle, and its wake filter: no DDS, no process.
 row_add_test(test_incoming_queue test_incoming_queue.cpp LIBS row::transport LABELS transport)
 if(ROW_WITH_FASTDDS)

@@ -4,7 +4,7 @@
 /// scene's rate over a Transport, and a log of everything the implementation under test (IUT) wrote.
 ///
 /// Each step k (run time t_k = k * step) the counterpart drains the transport, logs each arrival with t_k, feeds
-/// the Referee (row/core/referee.hpp) with every negotiation message and, after the fakes have moved, with the
+/// the Referee (row/vehicle/referee.hpp) with every negotiation message and, after the fakes have moved, with the
 /// newest state of every vehicle, then publishes the fakes' states stamped t_k. Messages the case sends are stamped
 /// t_k too, so that they lie on the scene's step grid like every vehicle's. Not thread-safe: one case owns it.
 ///
@@ -21,7 +21,7 @@
 #include <optional>
 #include <vector>
 
-#include "row/core/referee.hpp"
+#include "row/vehicle/referee.hpp"
 #include "row/scenario/scenario.hpp"
 #include "row/transport/transport.hpp"
 

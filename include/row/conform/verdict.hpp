@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "row/core/time.hpp"
+#include "row/model/time.hpp"
 
 namespace row::conform {
 

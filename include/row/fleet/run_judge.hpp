@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "row/core/referee.hpp"
+#include "row/vehicle/referee.hpp"
 #include "row/fleet/lockstep.hpp"
 #include "row/fleet/step_observer.hpp"
 #include "row/scenario/scenario.hpp"

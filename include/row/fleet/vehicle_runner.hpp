@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "row/core/vehicle.hpp"
+#include "row/vehicle/vehicle.hpp"
 #include "row/fleet/lockstep.hpp"
 #include "row/scenario/scenario.hpp"
-#include "row/transport/channel_faults.hpp"
+#include "row/protocol/channel_faults.hpp"
 #include "row/transport/transport.hpp"
 
 namespace row::fleet {
@@ -88,6 +88,7 @@ class LockstepVehicle {
   std::size_t index_;
   transport::Transport& transport_;
   RunnerOptions options_;
+  std::unique_ptr<FaultAgent> fault_;  // the vehicle's fault agent, or null; before vehicle_, which uses it
   Vehicle vehicle_;
   StepInbox inbox_;
   Perception perceived_;
@@ -95,7 +96,7 @@ class LockstepVehicle {
   std::uint32_t written_ = 0;  // samples written in the current step
   bool joined_ = false;        // join_realtime completed: every peer holds the initial state
   std::vector<transport::Incoming> scratch_;
-  std::optional<transport::FaultyChannel> channel_;  // the scenario's channel faults, at this vehicle's seam
+  std::optional<FaultyChannel> channel_;  // the scenario's channel faults, at this vehicle's seam
   std::set<VehicleId> scenario_ids_;  // lockstep counts only their samples (a foreign one would complete a step early)
 };
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <variant>
 
-#include "row/core/time.hpp"
+#include "row/model/time.hpp"
 
 namespace row {
 

@@ -11,8 +11,8 @@
 #include <optional>
 #include <utility>
 
-#include "row/core/params.hpp"
-#include "row/core/random.hpp"
+#include "row/model/params.hpp"
+#include "row/model/random.hpp"
 #include "row/protocol/messages.hpp"
 
 namespace row {

@@ -11,9 +11,9 @@
 #include <variant>
 #include <vector>
 
-#include "row/core/params.hpp"
-#include "row/core/vehicle.hpp"
-#include "row/transport/channel_faults.hpp"
+#include "row/model/params.hpp"
+#include "row/vehicle/vehicle.hpp"
+#include "row/protocol/channel_faults.hpp"
 
 namespace row::scenario {
 
@@ -58,7 +58,7 @@ struct Plan {
   int domain_id = 0;
   Params params;
   std::vector<PlannedVehicle> vehicles;  ///< placed vehicles first, then generated traffic
-  transport::ChannelFaults channel_faults;  ///< at every receiver's seam
+  ChannelFaults channel_faults;  ///< at every receiver's seam
   Expectations expect;
 };
 

@@ -47,7 +47,7 @@ struct FailureTrialSetup {
   double accel_start_s = 0.0;   ///< after the ego's move starts ([0, 4] s)
   double accel_mps2 = 2.0;      ///< f2's wrong acceleration ([0, 2] m/s^2), up to up_to_speed_mps
   double up_to_speed_mps = 30.0;
-  transport::ChannelFaults channel_faults;
+  ChannelFaults channel_faults;
 };
 
 /// The ranges of Section 6.3 the fault is drawn from (uniform).

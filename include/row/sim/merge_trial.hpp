@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "row/core/strategy.hpp"
+#include "row/vehicle/strategy.hpp"
 #include "row/sim/world.hpp"
 
 namespace row::sim {
@@ -23,7 +23,7 @@ struct MergeTrialSetup {
   Duration time_cap = std::chrono::seconds{300};  ///< a trial that has not merged by then ends uncompleted
   /// Transport faults on every receiver's channel (World::set_channel_faults); none by default. Each vehicle's
   /// channel is seeded merge_channel_seed(its seed), so a faulty trial is as reproducible as a clean one.
-  transport::ChannelFaults channel_faults;
+  ChannelFaults channel_faults;
 };
 
 struct MergeTrialResult {

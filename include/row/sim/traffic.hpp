@@ -4,8 +4,8 @@
 
 #include <vector>
 
-#include "row/core/random.hpp"
-#include "row/core/vehicle.hpp"
+#include "row/model/random.hpp"
+#include "row/vehicle/vehicle.hpp"
 
 namespace row::sim {
 

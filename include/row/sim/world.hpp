@@ -14,10 +14,10 @@
 #include <memory>
 #include <vector>
 
-#include "row/core/referee.hpp"
-#include "row/core/vehicle.hpp"
-#include "row/transport/channel_faults.hpp"
-#include "row/transport/validation.hpp"
+#include "row/vehicle/referee.hpp"
+#include "row/vehicle/vehicle.hpp"
+#include "row/protocol/channel_faults.hpp"
+#include "row/protocol/validation.hpp"
 
 namespace row::sim {
 
@@ -32,7 +32,7 @@ class World {
   World& operator=(World&&) noexcept;
 
   /// Channel faults for every receiver; set before add().
-  void set_channel_faults(const transport::ChannelFaults& faults) { faults_ = faults; }
+  void set_channel_faults(const ChannelFaults& faults) { faults_ = faults; }
 
   /// Adds a vehicle; its responder draws come from `rng`, its channel's from `channel_seed`. Ids must be unique.
   /// @return the vehicle.
@@ -51,7 +51,7 @@ class World {
   /// states() into `out` (cleared first), reusing its memory: what a trial's loop calls every step.
   void states(std::vector<VehicleState>& out) const;
   /// Samples refused by validation, by reason, over all receivers.
-  const std::array<std::uint64_t, transport::refusal_count>& refused() const noexcept { return refused_; }
+  const std::array<std::uint64_t, refusal_count>& refused() const noexcept { return refused_; }
 
   /// Called for every message sent, with the time it was sent.
   std::function<void(const Message&, Time)> on_message;
@@ -66,7 +66,8 @@ class World {
   Params params_;
   Duration step_;
   Time now_{};
-  transport::ChannelFaults faults_;
+  ChannelFaults faults_;
+  std::vector<std::unique_ptr<FaultAgent>> fault_agents_;  // one per vehicle (null: none); the vehicles use them
   std::vector<std::unique_ptr<Vehicle>> vehicles_;
   std::vector<Receiver> receivers_;  // per vehicle, when channel faults are set
   Perception perception_;            // every vehicle's state at now_ (clean channels)
@@ -78,7 +79,7 @@ class World {
   std::vector<Message> raw_;
   std::vector<Message> inbox_;
   std::vector<Message> heard_;
-  std::array<std::uint64_t, transport::refusal_count> refused_{};
+  std::array<std::uint64_t, refusal_count> refused_{};
 };
 
 }  // namespace row::sim

@@ -29,8 +29,8 @@
 #include <variant>
 #include <vector>
 
-#include "row/core/params.hpp"
-#include "row/core/vehicle.hpp"
+#include "row/model/params.hpp"
+#include "row/vehicle/vehicle.hpp"
 #include "row/protocol/messages.hpp"
 
 namespace row::trace {

@@ -20,7 +20,7 @@
 
 #include "row/transport/backend.hpp"
 #include "row/transport/inproc.hpp"
-#include "row/transport/validation.hpp"
+#include "row/protocol/validation.hpp"
 
 namespace row::transport {
 

@@ -1,0 +1,124 @@
+// Validation at the seam, one rule at a time, at its boundary.
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "row/protocol/validation.hpp"
+
+namespace row::transport {
+namespace {
+
+using std::chrono::seconds;
+constexpr Time kNow = seconds{100};
+const ValidationLimits kLimits;
+
+VehicleState good() {
+  VehicleState v;
+  v.id = "car_1-A";
+  v.stamp = kNow;
+  v.lane = 1;
+  v.target_lane = 2;
+  v.speed_mps = 20.0;
+  return v;
+}
+
+TEST(ValidVehicleId, CharactersAndLength) {
+  EXPECT_TRUE(valid_vehicle_id("a"));
+  EXPECT_TRUE(valid_vehicle_id(std::string(31, 'x')));
+  EXPECT_FALSE(valid_vehicle_id(std::string(32, 'x')));
+  EXPECT_FALSE(valid_vehicle_id(""));
+  EXPECT_FALSE(valid_vehicle_id("a b"));
+  EXPECT_FALSE(valid_vehicle_id("a/b"));
+  EXPECT_FALSE(valid_vehicle_id(std::string("a\0b", 3)));
+}
+
+TEST(Validate, AGoodStatePasses) { EXPECT_FALSE(validate(good(), kNow, kLimits)); }
+
+TEST(Validate, NumbersMustBeFiniteAndPhysical) {
+  auto v = good();
+  v.speed_mps = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(validate(v, kNow, kLimits), Refusal::not_finite);
+  v = good();
+  v.speed_mps = -0.001;
+  EXPECT_EQ(validate(v, kNow, kLimits), Refusal::out_of_range);
+  v.speed_mps = kLimits.max_speed_mps;
+  EXPECT_FALSE(validate(v, kNow, kLimits));
+  v = good();
+  v.lateral_progress = 1.0000001;
+  EXPECT_EQ(validate(v, kNow, kLimits), Refusal::out_of_range);
+  v = good();
+  v.accel_mps2 = std::nan("");
+  EXPECT_EQ(validate(v, kNow, kLimits), Refusal::not_finite);
+}
+
+TEST(Validate, LanesMustBeKnown) {
+  auto v = good();
+  v.lane = kLimits.lane_count;
+  EXPECT_EQ(validate(v, kNow, kLimits), Refusal::unknown_lane);
+  v.lane = -1;
+  EXPECT_EQ(validate(v, kNow, kLimits), Refusal::unknown_lane);
+  v.lane = kLimits.lane_count - 1;
+  EXPECT_FALSE(validate(v, kNow, kLimits));
+}
+
+TEST(Validate, StampsAtTheirBoundaries) {
+  auto v = good();
+  v.stamp = kNow + kLimits.max_future;
+  EXPECT_FALSE(validate(v, kNow, kLimits));
+  v.stamp += std::chrono::nanoseconds{1};
+  EXPECT_EQ(validate(v, kNow, kLimits), Refusal::stamp_in_future);
+  v.stamp = kNow - kLimits.max_age;
+  EXPECT_FALSE(validate(v, kNow, kLimits));
+  v.stamp -= std::chrono::nanoseconds{1};
+  EXPECT_EQ(validate(v, kNow, kLimits), Refusal::stamp_too_old);
+}
+
+TEST(Validate, NegotiationMessages) {
+  MergeRequest r;
+  r.from = "a";
+  r.to = "b";
+  r.sent_at = kNow;
+  EXPECT_FALSE(validate(r, kNow, kLimits));
+  r.version = 2;
+  EXPECT_EQ(validate(r, kNow, kLimits), Refusal::bad_version);
+  r.version = protocol_version;
+  r.to = "a";
+  EXPECT_EQ(validate(r, kNow, kLimits), Refusal::self_addressed);
+
+  MergeResponse s;
+  s.from = "b";
+  s.to = "a";
+  s.sent_at = kNow;
+  EXPECT_FALSE(validate(s, kNow, kLimits));
+  s.reason = static_cast<RejectReason>(200);
+  EXPECT_EQ(validate(s, kNow, kLimits), Refusal::unknown_enum);
+
+  MergeStatus st;
+  st.vehicle = "a";
+  st.stamp = kNow;
+  EXPECT_FALSE(validate(st, kNow, kLimits));
+  st.phase = last_merge_phase;
+  st.reason = last_status_reason;
+  EXPECT_FALSE(validate(st, kNow, kLimits));
+  st.phase = static_cast<MergePhase>(static_cast<int>(last_merge_phase) + 1);
+  EXPECT_EQ(validate(st, kNow, kLimits), Refusal::unknown_enum);
+  st.phase = MergePhase::declined;
+  st.reason = static_cast<StatusReason>(static_cast<int>(last_status_reason) + 1);
+  EXPECT_EQ(validate(st, kNow, kLimits), Refusal::unknown_enum);
+}
+
+TEST(Validate, AnIntentMayBeOldButNotFromTheFuture) {
+  MergeIntent i;
+  i.vehicle = "a";
+  i.since = Time{0};
+  EXPECT_FALSE(validate(i, seconds{10000}, kLimits));
+  i.since = seconds{10000} + kLimits.max_future + std::chrono::nanoseconds{1};
+  EXPECT_EQ(validate(i, seconds{10000}, kLimits), Refusal::stamp_in_future);
+}
+
+TEST(Validate, EveryRefusalHasAName) {
+  for (std::size_t i = 0; i < refusal_count; ++i) EXPECT_STRNE(to_string(static_cast<Refusal>(i)), "unknown");
+}
+
+}  // namespace
+}  // namespace row::transport
