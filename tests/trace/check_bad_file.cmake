@@ -17,7 +17,11 @@ endif()
 if(NOT REASON)
   set(REASON "byte [0-9]+: ")
 endif()
-set(bad ${DIR}/bad_${CASE}.trace)
+# A name of this test's own: tests that share DIR and CASE run in parallel (ctest -j) and must not remove each
+# other's file.
+string(MD5 _tag "${ARGS};${BAD};${CODE}")
+string(SUBSTRING "${_tag}" 0 12 _tag)
+set(bad ${DIR}/bad_${CASE}_${_tag}.trace)
 file(REMOVE_RECURSE ${bad})
 if(CASE STREQUAL "garbage")
   file(WRITE ${bad} "this is not a trace, just text\n")
