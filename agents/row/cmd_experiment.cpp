@@ -154,7 +154,7 @@ struct Options {
   double lateral_s = Params{}.lateral_duration_s;
   std::string losses = "0,0.05,0.2,0.5";  // failures: drop probabilities of the loss sweep
   double loss_flow = 1200.0;
-  double loss_consent = 0.5;              // the new strategy's arm in the loss sweep
+  double loss_consent = 0.5;  // the new strategy's arm in the loss sweep
 };
 
 /// Writes comparison.md from the CSV files in `dir`. @return false when a file is missing or bad.
@@ -234,10 +234,11 @@ bool run_table2(const Options& o) {
   if (base_params(o, base.params)) return false;  // checked by the caller
   const auto points = ex::table2_points();
   const unsigned workers = ex::worker_count(o.threads);
-  std::printf("row experiment table2: %zu points x %zu trials, seed %llu, %u threads, trial cap %g s; f2 speed "
-              "U[10, 25] m/s, acceleration start U[0, 4] s after the move starts, acceleration U[0, 2] m/s^2 up to "
-              "30 m/s; target lane: human-like responders, consent probability 1 (silent)\n",
-              points.size(), o.trials, static_cast<unsigned long long>(o.seed), workers, o.cap_s);
+  std::printf(
+      "row experiment table2: %zu points x %zu trials, seed %llu, %u threads, trial cap %g s; f2 speed "
+      "U[10, 25] m/s, acceleration start U[0, 4] s after the move starts, acceleration U[0, 2] m/s^2 up to "
+      "30 m/s; target lane: human-like responders, consent probability 1 (silent)\n",
+      points.size(), o.trials, static_cast<unsigned long long>(o.seed), workers, o.cap_s);
   std::fflush(stdout);
   ex::StderrProgress progress("row experiment table2", [&](std::size_t i) {
     return std::string(points[i].strategy == StrategyKind::rss ? "rss" : "new") + " at " +
@@ -250,9 +251,10 @@ bool run_table2(const Options& o) {
   const auto rows = ex::table2_rows(results);
   const fs::path dir(o.out);
   const bool ok = write_file(dir / "table2.csv", ex::to_csv(rows));
-  std::printf("ran %zu failure trials in %.1f s wall\n\nTable 2 (shares of the trials that merged; no_merge: the "
-              "ego never started a move within the cap, not in the shares)\n%s\nwrote:\n  %s\n",
-              results.outcomes.size(), wall, ex::table2_text(rows).c_str(), (dir / "table2.csv").string().c_str());
+  std::printf(
+      "ran %zu failure trials in %.1f s wall\n\nTable 2 (shares of the trials that merged; no_merge: the "
+      "ego never started a move within the cap, not in the shares)\n%s\nwrote:\n  %s\n",
+      results.outcomes.size(), wall, ex::table2_text(rows).c_str(), (dir / "table2.csv").string().c_str());
   return ok;
 }
 
@@ -265,10 +267,10 @@ bool run_loss_sweep(const Options& o) {
   const std::vector<ex::StrategyArm> arms{{StrategyKind::new_strategy, o.loss_consent}, {StrategyKind::rss, 0.0}};
   const auto points = ex::loss_grid(arms, losses, o.loss_flow);
   const unsigned workers = ex::worker_count(o.threads);
-  std::printf("row experiment loss: %zu points x %zu trials at %g veh/h (new p=%g, rss), drop on every topic of "
-              "every receiver, seed %llu, %u threads, trial cap %g s\n",
-              points.size(), o.trials, o.loss_flow, o.loss_consent, static_cast<unsigned long long>(o.seed), workers,
-              o.cap_s);
+  std::printf(
+      "row experiment loss: %zu points x %zu trials at %g veh/h (new p=%g, rss), drop on every topic of "
+      "every receiver, seed %llu, %u threads, trial cap %g s\n",
+      points.size(), o.trials, o.loss_flow, o.loss_consent, static_cast<unsigned long long>(o.seed), workers, o.cap_s);
   std::fflush(stdout);
   ex::StderrProgress progress("row experiment loss", [&](std::size_t i) {
     return ex::label(points[i].arm) + " loss " + std::to_string(static_cast<int>(std::lround(100 * points[i].loss))) +
@@ -281,10 +283,11 @@ bool run_loss_sweep(const Options& o) {
   const auto rows = ex::loss_rows(results);
   const fs::path dir(o.out);
   const bool ok = write_file(dir / "loss.csv", ex::to_csv(rows));
-  std::printf("ran %zu lossy trials in %.1f s wall\n\nTransport loss at %g veh/h (new strategy p = %g)\n%s\n"
-              "wrote:\n  %s\n",
-              results.outcomes.size(), wall, o.loss_flow, o.loss_consent, ex::loss_text(rows).c_str(),
-              (dir / "loss.csv").string().c_str());
+  std::printf(
+      "ran %zu lossy trials in %.1f s wall\n\nTransport loss at %g veh/h (new strategy p = %g)\n%s\n"
+      "wrote:\n  %s\n",
+      results.outcomes.size(), wall, o.loss_flow, o.loss_consent, ex::loss_text(rows).c_str(),
+      (dir / "loss.csv").string().c_str());
   return ok;
 }
 
@@ -301,7 +304,8 @@ int run_failure_experiments(const Options& o, bool loss) {
     if (!parsed) return exit_usage;
     losses = std::move(*parsed);
   }
-  if (loss && (losses.empty() || std::any_of(losses.begin(), losses.end(), [](double l) { return !(l >= 0 && l <= 1); }))) {
+  if (loss &&
+      (losses.empty() || std::any_of(losses.begin(), losses.end(), [](double l) { return !(l >= 0 && l <= 1); }))) {
     std::cerr << "row experiment: --losses takes drop probabilities in [0, 1]: a,b,c or from:to:step\n";
     return exit_usage;
   }
@@ -355,10 +359,10 @@ int run_experiments(const Options& o, bool fig9, bool fig10, bool table2 = false
   const auto points = ex::grid(arms, flows);
   if (!make_out_dir(o)) return exit_failed;
   const unsigned workers = ex::worker_count(o.threads);
-  std::printf("row experiment: %zu points x %zu trials, seed %llu, %u threads, trial cap %g s, drop-back %g m/s, "
-              "lateral move %g s\n",
-              points.size(), o.trials, static_cast<unsigned long long>(o.seed), workers, o.cap_s, o.drop_back_mps,
-              o.lateral_s);
+  std::printf(
+      "row experiment: %zu points x %zu trials, seed %llu, %u threads, trial cap %g s, drop-back %g m/s, "
+      "lateral move %g s\n",
+      points.size(), o.trials, static_cast<unsigned long long>(o.seed), workers, o.cap_s, o.drop_back_mps, o.lateral_s);
   std::fflush(stdout);
   ex::StderrProgress progress("row experiment", [&](std::size_t i) {
     return ex::label(points[i].arm) + " at " + std::to_string(static_cast<int>(points[i].flow_veh_h)) + " veh/h";
@@ -370,8 +374,9 @@ int run_experiments(const Options& o, bool fig9, bool fig10, bool table2 = false
   std::size_t collisions = 0;
   for (const auto& t : results.outcomes) collisions += t.collided ? 1 : 0;
   std::printf("ran %zu trials in %.1f s wall (%.2f ms a trial on %u threads); %zu collisions\nwrote:\n",
-              results.outcomes.size(), wall, 1000.0 * wall * workers / static_cast<double>(std::max<std::size_t>(1, results.outcomes.size())),
-              workers, collisions);
+              results.outcomes.size(), wall,
+              1000.0 * wall * workers / static_cast<double>(std::max<std::size_t>(1, results.outcomes.size())), workers,
+              collisions);
 
   const fs::path dir(o.out);
   bool ok = true;
@@ -455,8 +460,7 @@ void add_run_options(CLI::App& cmd, Options& o, bool fig9, bool fig10, bool loss
       ->capture_default_str()
       ->check(duration_s(60.0));
   if (loss) {
-    cmd.add_option("--losses", o.losses, "loss sweep: drop probabilities on every topic, a,b,c")
-        ->capture_default_str();
+    cmd.add_option("--losses", o.losses, "loss sweep: drop probabilities on every topic, a,b,c")->capture_default_str();
     cmd.add_option("--loss-flow", o.loss_flow, "loss sweep: target-lane flow, veh/h")
         ->capture_default_str()
         ->check(finite_in(50.0, 3000.0));
@@ -464,6 +468,57 @@ void add_run_options(CLI::App& cmd, Options& o, bool fig9, bool fig10, bool loss
         ->check(finite_in(0.0, 1.0))
         ->capture_default_str();
   }
+}
+
+/// `row experiment plot`: fig9.png and fig10.png drawn again from the CSV files in `in`. @return the exit code.
+int replot_figures(const std::string& in) {
+  const fs::path dir(in);
+  bool ok = true, any = false;
+  if (auto text = read_file(dir / "fig9.csv")) {
+    any = true;
+    auto parsed = ex::parse_fig9_csv(*text);
+    ok = std::holds_alternative<std::vector<ex::Fig9Row>>(parsed) &&
+         plot(dir, "fig9", ex::fig9_plot_script(std::get<0>(parsed), (dir / "fig9.png").string())) && ok;
+  }
+  if (auto text = read_file(dir / "fig10.csv")) {
+    any = true;
+    auto parsed = ex::parse_fig10_csv(*text);
+    ok = std::holds_alternative<std::vector<ex::Fig10Row>>(parsed) &&
+         plot(dir, "fig10", ex::fig10_plot_script(std::get<0>(parsed), (dir / "fig10.png").string())) && ok;
+  }
+  if (!any) std::cerr << "row experiment: neither fig9.csv nor fig10.csv in " << dir.string() << '\n';
+  return ok && any ? exit_ok : exit_failed;
+}
+
+/// `row experiment failure-trial`: one Table 2 trial in-process, its draws and its outcome on one line.
+void print_failure_trial(const TrialOptions& options) {
+  const ex::FailurePoint point{options.strategy == "rss" ? StrategyKind::rss : StrategyKind::new_strategy,
+                               options.flow};
+  sim::FailureTrialSetup base;
+  base.time_cap = from_seconds(options.cap_s);
+  const std::uint64_t seed = ex::trial_seed(options.seed, ex::failure_point_key(point), options.index);
+  const auto setup = ex::failure_setup(base, point, seed);
+  const auto r = sim::run_failure_trial(setup, seed);
+  std::printf(
+      "failure trial %llu seed %llu: f2 %.2f m/s, accelerates %.2f s after the move at %.2f m/s^2: "
+      "%s (State %d) at %.1f s, move started at %.1f s, returns %u, elude %.2f s, return needed %.2f s",
+      static_cast<unsigned long long>(options.index), static_cast<unsigned long long>(seed), setup.f2_speed_mps,
+      setup.accel_start_s, setup.accel_mps2, sim::to_string(r.state), static_cast<int>(r.state), r.time_cost_s,
+      r.stats.started_at ? to_seconds(*r.stats.started_at) : -1.0, r.stats.returns, r.stats.elude_time_s.value_or(-1.0),
+      r.stats.return_time_needed_s.value_or(-1.0));
+  for (const auto& c : r.collisions) std::printf("; collision: %s hit %s", c.rear.c_str(), c.front.c_str());
+  std::printf("\n");
+}
+
+/// `row experiment trial`: one trial of a point in-process, its outcome on one line. @return the exit code.
+int print_trial(const TrialOptions& options) {
+  const auto [setup, seed] = trial_of(options);
+  const auto r = sim::run_merge_trial(setup, seed);
+  const char* outcome = !r.collisions.empty() ? "collision" : (r.completed ? "completed" : "capped");
+  std::printf("trial %llu seed %llu: %s time_s %.1f requests %u consented %u rejected %u returns %u vehicles %zu\n",
+              static_cast<unsigned long long>(options.index), static_cast<unsigned long long>(seed), outcome,
+              r.time_cost_s, r.stats.requests_sent, r.stats.consented, r.stats.rejected, r.stats.returns, r.vehicles);
+  return r.collisions.empty() ? exit_ok : exit_failed;
 }
 
 }  // namespace
@@ -484,8 +539,7 @@ void add_experiment(CLI::App& app, Context& context) {
   CLI::App* fig10 = cmd->add_subcommand("fig10", "Success rate within a time budget: fig10.csv, fig10.png");
   add_run_options(*fig10, runs->fig10, false, true);
   fig10->callback([runs, &context] { context.exit_code = run_experiments(runs->fig10, false, true); });
-  CLI::App* all =
-      cmd->add_subcommand("all", "Fig 9 and Fig 10 from one set of trials, Table 2, and comparison.md");
+  CLI::App* all = cmd->add_subcommand("all", "Fig 9 and Fig 10 from one set of trials, Table 2, and comparison.md");
   add_run_options(*all, runs->all, true, true);
   all->callback([runs, &context] { context.exit_code = run_experiments(runs->all, true, true, true); });
   CLI::App* table2 = cmd->add_subcommand(
@@ -499,8 +553,7 @@ void add_experiment(CLI::App& app, Context& context) {
 
   auto in = std::make_shared<std::string>("out/experiment");
   CLI::App* compare = cmd->add_subcommand(
-      "compare",
-      "The paper's claims beside the numbers in DIR/fig9.csv, fig10.csv, table2.csv: DIR/comparison.md");
+      "compare", "The paper's claims beside the numbers in DIR/fig9.csv, fig10.csv, table2.csv: DIR/comparison.md");
   compare->add_option("--in", *in, "directory of row experiment's CSV files")->capture_default_str();
   compare->callback([in, &context] {
     std::printf("wrote:\n");
@@ -510,24 +563,7 @@ void add_experiment(CLI::App& app, Context& context) {
   auto plot_in = std::make_shared<std::string>("out/experiment");
   CLI::App* replot = cmd->add_subcommand("plot", "Draw DIR/fig9.png and DIR/fig10.png again from the CSV files in DIR");
   replot->add_option("--in", *plot_in, "directory of row experiment's CSV files")->capture_default_str();
-  replot->callback([plot_in, &context] {
-    const fs::path dir(*plot_in);
-    bool ok = true, any = false;
-    if (auto text = read_file(dir / "fig9.csv")) {
-      any = true;
-      auto parsed = ex::parse_fig9_csv(*text);
-      ok = std::holds_alternative<std::vector<ex::Fig9Row>>(parsed) &&
-           plot(dir, "fig9", ex::fig9_plot_script(std::get<0>(parsed), (dir / "fig9.png").string())) && ok;
-    }
-    if (auto text = read_file(dir / "fig10.csv")) {
-      any = true;
-      auto parsed = ex::parse_fig10_csv(*text);
-      ok = std::holds_alternative<std::vector<ex::Fig10Row>>(parsed) &&
-           plot(dir, "fig10", ex::fig10_plot_script(std::get<0>(parsed), (dir / "fig10.png").string())) && ok;
-    }
-    if (!any) std::cerr << "row experiment: neither fig9.csv nor fig10.csv in " << dir.string() << '\n';
-    context.exit_code = ok && any ? exit_ok : exit_failed;
-  });
+  replot->callback([plot_in, &context] { context.exit_code = replot_figures(*plot_in); });
 
   auto scenario = std::make_shared<TrialOptions>();
   CLI::App* ts = cmd->add_subcommand(
@@ -545,38 +581,12 @@ void add_experiment(CLI::App& app, Context& context) {
   CLI::App* ft = cmd->add_subcommand(
       "failure-trial", "Run Table 2 trial INDEX of (strategy, flow) in-process and print its draws and outcome");
   add_trial_options(*ft, *failure);
-  ft->callback([failure] {
-    const ex::FailurePoint point{failure->strategy == "rss" ? StrategyKind::rss : StrategyKind::new_strategy,
-                                 failure->flow};
-    sim::FailureTrialSetup base;
-    base.time_cap = from_seconds(failure->cap_s);
-    const std::uint64_t seed = ex::trial_seed(failure->seed, ex::failure_point_key(point), failure->index);
-    const auto setup = ex::failure_setup(base, point, seed);
-    const auto r = sim::run_failure_trial(setup, seed);
-    std::printf("failure trial %llu seed %llu: f2 %.2f m/s, accelerates %.2f s after the move at %.2f m/s^2: "
-                "%s (State %d) at %.1f s, move started at %.1f s, returns %u, elude %.2f s, return needed %.2f s",
-                static_cast<unsigned long long>(failure->index), static_cast<unsigned long long>(seed),
-                setup.f2_speed_mps, setup.accel_start_s, setup.accel_mps2, sim::to_string(r.state),
-                static_cast<int>(r.state), r.time_cost_s,
-                r.stats.started_at ? to_seconds(*r.stats.started_at) : -1.0, r.stats.returns,
-                r.stats.elude_time_s.value_or(-1.0), r.stats.return_time_needed_s.value_or(-1.0));
-    for (const auto& c : r.collisions) std::printf("; collision: %s hit %s", c.rear.c_str(), c.front.c_str());
-    std::printf("\n");
-  });
+  ft->callback([failure] { print_failure_trial(*failure); });
 
   auto one = std::make_shared<TrialOptions>();
   CLI::App* trial = cmd->add_subcommand("trial", "Run trial INDEX of a point in-process and print its outcome");
   add_trial_options(*trial, *one);
-  trial->callback([one, &context] {
-    const auto [setup, seed] = trial_of(*one);
-    const auto r = sim::run_merge_trial(setup, seed);
-    const char* outcome = !r.collisions.empty() ? "collision" : (r.completed ? "completed" : "capped");
-    std::printf("trial %llu seed %llu: %s time_s %.1f requests %u consented %u rejected %u returns %u vehicles %zu\n",
-                static_cast<unsigned long long>(one->index), static_cast<unsigned long long>(seed), outcome,
-                r.time_cost_s, r.stats.requests_sent, r.stats.consented, r.stats.rejected, r.stats.returns,
-                r.vehicles);
-    context.exit_code = r.collisions.empty() ? exit_ok : exit_failed;
-  });
+  trial->callback([one, &context] { context.exit_code = print_trial(*one); });
 }
 
 }  // namespace row::cli

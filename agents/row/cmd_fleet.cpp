@@ -15,9 +15,9 @@
 #include "hosts_file.hpp"
 #include "option_checks.hpp"
 #include "plan_options.hpp"
-#include "row/vehicle/strategy.hpp"
 #include "row/protocol/message_text.hpp"
 #include "row/trace/trace.hpp"
+#include "row/vehicle/strategy.hpp"
 #include "signals.hpp"
 
 namespace row::cli {
@@ -97,16 +97,17 @@ void print_untaken(const scenario::Plan& plan, const fleet::RunJudge& judge, con
 /// Beside the summary of a run without DDS Security: what it trusts (docs/fleet.md).
 void print_trust(const scenario::Plan& plan, bool secure) {
   if (secure || plan.vendor == "inproc") return;
-  std::printf("Trust: without --secure this run trusts every participant on domain %d: any of them can write as any "
-              "vehicle; DDS Security (--secure DIR, docs/security.md) is what stops forged vehicles and messages\n",
-              plan.domain_id);
+  std::printf(
+      "Trust: without --secure this run trusts every participant on domain %d: any of them can write as any "
+      "vehicle; DDS Security (--secure DIR, docs/security.md) is what stops forged vehicles and messages\n",
+      plan.domain_id);
 }
 
 void print_summary(const scenario::Plan& plan, const FleetResult& r, const fleet::RunJudge& judge) {
   const fleet::RunTally& tally = judge.tally();
   const Referee& referee = judge.referee();
   const double simulated = to_seconds(plan.step * r.steps);
-  std::printf("Run: %s after %lld steps (%.1f s simulated) in %.2f s wall", 
+  std::printf("Run: %s after %lld steps (%.1f s simulated) in %.2f s wall",
               r.end == FleetResult::End::completed ? "completed" : "ENDED EARLY", static_cast<long long>(r.steps),
               simulated, r.wall_s);
   if (r.wall_s > 0.0) std::printf(" (%.0fx real time)", simulated / r.wall_s);
@@ -239,66 +240,206 @@ void print_trace_line(const std::string& path) {
 std::optional<std::string> split_problem(const scenario::Plan& plan) {
   if (plan.vendor == "inproc") return std::string{"a split fleet needs a DDS vendor, not inproc"};
   if (plan.clock != scenario::ClockMode::lockstep) {
-    return std::string{"a split fleet runs lockstep scenarios only (real time would need one epoch and synchronised "
-                       "clocks on every host)"};
+    return std::string{
+        "a split fleet runs lockstep scenarios only (real time would need one epoch and synchronised "
+        "clocks on every host)"};
   }
   return std::nullopt;
 }
 
-}  // namespace
+/// `row fleet`'s options.
+struct FleetOptions {
+  PlanOptions plan;
+  bool quiet = false;
+  bool watch = false;
+  bool no_spawn = false;
+  std::string vendor_config;
+  std::string trace;
+  double startup_s = 20.0;
+  double step_s = 10.0;
+  double loss_s = 5.0;
+  double spawn_interval_s = 0.0;
+  std::string hosts;
+  std::size_t part = 0;
+};
 
-void add_fleet(CLI::App& app, Context& context) {
-  struct Options {
-    PlanOptions plan;
-    bool quiet = false;
-    bool watch = false;
-    bool no_spawn = false;
-    std::string vendor_config;
-    std::string trace;
-    double startup_s = 20.0;
-    double step_s = 10.0;
-    double loss_s = 5.0;
-    double spawn_interval_s = 0.0;
-    std::string hosts;
-    std::size_t part = 0;
-  };
-  auto o = std::make_shared<Options>();
+/// Registers `row fleet` and its options on `app`. @return the subcommand.
+CLI::App* add_fleet_options(CLI::App& app, FleetOptions& options) {
   CLI::App* cmd = app.add_subcommand("fleet", "Run a scenario as a fleet of vehicle processes over DDS");
-  o->plan.add_to(*cmd, true);
-  cmd->add_flag("--quiet", o->quiet, "no progress line");
-  cmd->add_flag("--watch", o->watch, "print each negotiation message (intent, request, response, status) on stderr "
-                                     "as the fleet records it: `watch: step K: TEXT`");
-  cmd->add_flag("--no-spawn", o->no_spawn,
+  options.plan.add_to(*cmd, true);
+  cmd->add_flag("--quiet", options.quiet, "no progress line");
+  cmd->add_flag("--watch", options.watch,
+                "print each negotiation message (intent, request, response, status) on stderr "
+                "as the fleet records it: `watch: step K: TEXT`");
+  cmd->add_flag("--no-spawn", options.no_spawn,
                 "start no vehicle processes: they are started elsewhere (containers, other hosts) with `row vehicle`");
-  cmd->add_option("--vendor-config", o->vendor_config, "a vendor XML file for the fleet's own participant");
-  cmd->add_option("--trace", o->trace, "where to record the run (default: row-<scenario>-seed<seed>-<vendor>.trace)");
-  cmd->add_option("--startup-bound", o->startup_s, "every vehicle must join within this, wall s")
+  cmd->add_option("--vendor-config", options.vendor_config, "a vendor XML file for the fleet's own participant");
+  cmd->add_option("--trace", options.trace,
+                  "where to record the run (default: row-<scenario>-seed<seed>-<vendor>.trace)");
+  cmd->add_option("--startup-bound", options.startup_s, "every vehicle must join within this, wall s")
       ->capture_default_str()
       ->check(duration_s());
-  cmd->add_option("--step-bound", o->step_s, "every vehicle must report a step within this, wall s")
+  cmd->add_option("--step-bound", options.step_s, "every vehicle must report a step within this, wall s")
       ->capture_default_str()
       ->check(duration_s());
-  cmd->add_option("--loss-bound", o->loss_s,
+  cmd->add_option("--loss-bound", options.loss_s,
                   "a vehicle silent this long while others report is lost and the run goes on without it, wall s")
       ->capture_default_str()
       ->check(duration_s());
-  cmd->add_option("--spawn-interval", o->spawn_interval_s,
+  cmd->add_option("--spawn-interval", options.spawn_interval_s,
                   "lockstep: wall s between starting two vehicles of this host (0: all at once); large fleets join "
                   "faster a few at a time (docs/deployment.md)")
       ->capture_default_str()
       ->check(finite_in(0.0, 60.0));
-  auto* hosts = cmd->add_option("--hosts", o->hosts,
-                                 "a hosts file (idl/row/hosts.proto): one lockstep run split over several hosts, "
-                                 "`row fleet --hosts FILE --part K` on host K (docs/deployment.md)");
-  cmd->add_option("--part", o->part,
+  auto* hosts = cmd->add_option("--hosts", options.hosts,
+                                "a hosts file (idl/row/hosts.proto): one lockstep run split over several hosts, "
+                                "`row fleet --hosts FILE --part K` on host K (docs/deployment.md)");
+  cmd->add_option("--part", options.part,
                   "with --hosts: the part this host runs; part 0 also runs the clock master, the referee and the "
                   "recorder, every other part only its vehicles")
       ->needs(hosts)
       ->capture_default_str()
       ->transform(integer_in(0, 100000));
-  cmd->footer("Exit codes: 0 the run completed without collision, 1 a collision happened, 3 a vehicle failed or "
-              "the fleet stalled, 4 interrupted, 5 the scenario's expectations were not met, 2 usage error (one "
-              "line), bad scenario or set-up (docs/fleet.md).");
+  cmd->footer(
+      "Exit codes: 0 the run completed without collision, 1 a collision happened, 3 a vehicle failed or "
+      "the fleet stalled, 4 interrupted, 5 the scenario's expectations were not met, 2 usage error (one "
+      "line), bad scenario or set-up (docs/fleet.md).");
+  return cmd;
+}
+
+/// `--hosts FILE --part K`: this host's share of the run, into `mine`; the file's network unless the command line
+/// gives one. @return false when the file or the part is refused (said on stderr).
+bool load_host_part(const FleetOptions& options, const scenario::Plan& plan, PlanOptions& child,
+                    std::optional<HostPart>& mine) {
+  if (!options.hosts.empty()) {
+    if (auto problem = split_problem(plan)) {
+      std::fprintf(stderr, "row fleet: --hosts: %s\n", problem->c_str());
+      return false;
+    }
+    const auto parts = load_hosts(options.hosts, plan);
+    if (const auto* problems = std::get_if<std::vector<scenario::Problem>>(&parts)) {
+      for (const auto& p : *problems) std::fprintf(stderr, "row fleet: %s\n", to_string(p).c_str());
+      return false;
+    }
+    const auto& all = std::get<std::vector<HostPart>>(parts);
+    if (options.part >= all.size()) {
+      std::fprintf(stderr, "row fleet: --part %zu: %s has parts 0 to %zu\n", options.part, options.hosts.c_str(),
+                   all.size() - 1);
+      return false;
+    }
+    mine = all[options.part];
+    if (!child.network) child.network = mine->network;  // the command line wins over the file
+  }
+  return true;
+}
+
+/// The first lines of `row fleet`: the run, and with --hosts this host's part.
+void print_run_header(const FleetOptions& options, const scenario::Plan& plan, const PlanOptions& child,
+                      const std::optional<HostPart>& mine) {
+  std::printf("row fleet: scenario %s, %zu vehicles, vendor %s, %s steps of %.3f s for %.1f s, seed %llu, domain %d\n",
+              plan.name.c_str(), plan.vehicles.size(), plan.vendor.c_str(),
+              plan.clock == scenario::ClockMode::lockstep ? "lockstep" : "real-time", to_seconds(plan.step),
+              to_seconds(plan.until), static_cast<unsigned long long>(plan.seed), plan.domain_id);
+  if (mine) {
+    std::string ids;
+    for (const auto i : mine->vehicles) ids += (ids.empty() ? "" : ", ") + plan.vehicles[i].setup.id;
+    std::printf("row fleet: part %zu (%s) of %s: %zu vehicles (%s), network %s%s\n", options.part, mine->name.c_str(),
+                options.hosts.c_str(), mine->vehicles.size(), ids.empty() ? "none" : ids.c_str(),
+                child.network->c_str(), options.part == 0 ? "; the clock master, referee and recorder" : "");
+  }
+  std::fflush(stdout);
+}
+
+/// What run_fleet needs from the options: bounds, spawning, security, network, this host's vehicles.
+FleetSettings fleet_settings(const FleetOptions& options, const PlanOptions& child,
+                             const std::optional<HostPart>& mine) {
+  FleetSettings settings;
+  settings.vehicle_args = child.as_args();
+  settings.self_exe = self_exe();
+  settings.startup_bound = std::chrono::milliseconds{static_cast<long long>(options.startup_s * 1000)};
+  settings.step_bound = std::chrono::milliseconds{static_cast<long long>(options.step_s * 1000)};
+  settings.loss_bound = std::chrono::milliseconds{static_cast<long long>(options.loss_s * 1000)};
+  settings.spawn_interval = std::chrono::milliseconds{static_cast<long long>(options.spawn_interval_s * 1000)};
+  settings.progress = !options.quiet && ::isatty(2);
+  settings.spawn = !options.no_spawn;
+  settings.secure = options.plan.secure;           // docs/security.md
+  settings.vendor_config = options.vendor_config;  // a progress line only where a person watches
+  settings.network = child.network;
+  if (mine) settings.own_vehicles = mine->vehicles;
+  return settings;
+}
+
+/// `--part K` (K > 0): only this host's vehicles; the clock master, referee and recorder run on part 0.
+int run_other_part(const FleetOptions& options, const scenario::Plan& plan, const FleetSettings& settings,
+                   const std::atomic<bool>& stop) {
+  const FleetResult r = run_part(plan, settings, stop);
+  std::printf("Part %zu: %s after %.2f s wall\n", options.part,
+              r.end == FleetResult::End::completed ? "every vehicle left" : r.why.c_str(), r.wall_s);
+  for (const auto& line : r.vehicle_exits) std::printf("  %s\n", line.c_str());
+  switch (r.end) {
+    case FleetResult::End::completed: return to_int(ExitCode::ok);
+    case FleetResult::End::interrupted: return to_int(ExitCode::interrupted);
+    case FleetResult::End::setup_error: return to_int(ExitCode::usage);
+    default: return to_int(ExitCode::run_failed);
+  }
+}
+
+/// The exit code of a whole run: its end, a collision, a vehicle lost or exited unexpectedly, unmet expectations.
+int fleet_exit_code(const scenario::Plan& plan, const FleetResult& r, const Referee& referee,
+                    const std::vector<std::string>& unmet) {
+  int code = to_int(ExitCode::run_failed);
+  switch (r.end) {
+    case FleetResult::End::completed:
+      code = to_int(referee.collisions().empty() ? ExitCode::ok : ExitCode::failed);
+      break;
+    case FleetResult::End::interrupted: code = to_int(ExitCode::interrupted); break;
+    case FleetResult::End::setup_error: code = to_int(ExitCode::usage); break;
+    default: break;
+  }
+  // Vehicles lost mid-run fail the run unless the scenario expected to lose them.
+  const bool lost_unexpected = std::any_of(r.lost.begin(), r.lost.end(), [&](const fleet::LostVehicle& l) {
+    return std::find(plan.expect.lost.begin(), plan.expect.lost.end(), l.id) == plan.expect.lost.end();
+  });
+  const bool exits_unexpected = r.vehicle_exits.size() > r.lost.size();
+  if (r.end == FleetResult::End::completed && (lost_unexpected || exits_unexpected))
+    code = to_int(ExitCode::run_failed);
+  if (code <= to_int(ExitCode::failed) && !unmet.empty()) code = to_int(ExitCode::unmet);
+  return code;
+}
+
+/// The run (part 0, or the whole run): recorded, judged, summarised. @return the exit code.
+int run_whole(const FleetOptions& options, const scenario::Plan& plan, const FleetSettings& settings,
+              const std::atomic<bool>& stop, const std::filesystem::path& scratch) {
+  fleet::RunJudge judge(plan);
+  const std::string trace_path = !options.trace.empty() ? options.trace : default_trace_name(plan);
+  auto recorder = open_recorder(trace_path, plan);
+  if (!recorder) return to_int(ExitCode::usage);
+  const FleetResult r = run_fleet(
+      plan, settings, stop,
+      [&](fleet::Step k, const std::vector<Message>& messages) {
+        for (const auto& m : messages) recorder->write(k, m);
+        if (options.watch) watch_step(k, messages);
+        recorder->flush();  // a fleet killed mid-run leaves a trace readable up to its last released step
+        judge.add_step(k, messages);
+      },
+      [&](const fleet::LostVehicle& l) { judge.add_lost(l); });  // before the step it was lost in is judged
+  for (const auto& l : r.lost) judge.add_lost(l);
+  if (!scratch.empty()) std::filesystem::remove_all(scratch);
+  print_summary(plan, r, judge);
+  const auto unmet = judge.unmet();
+  print_expectations(plan, unmet);
+  print_trust(plan, options.plan.secure.has_value());
+  recorder->write_events(events_of(judge, r, unmet));
+  if (auto error = recorder->close()) std::fprintf(stderr, "row fleet: trace: %s\n", error->c_str());
+  print_trace_line(trace_path);
+  return fleet_exit_code(plan, r, judge.referee(), unmet);
+}
+
+}  // namespace
+
+void add_fleet(CLI::App& app, Context& context) {
+  auto o = std::make_shared<FleetOptions>();
+  CLI::App* cmd = add_fleet_options(app, *o);
   cmd->callback([o, &context] {
     const auto& stop = install_stop_handlers();
     context.exit_code = to_int(ExitCode::usage);
@@ -315,100 +456,15 @@ void add_fleet(CLI::App& app, Context& context) {
     }
     if (!child.domain) child.domain = plan->domain_id;
     std::optional<HostPart> mine;  // --hosts: this host's share
-    if (!o->hosts.empty()) {
-      if (auto problem = split_problem(*plan)) {
-        std::fprintf(stderr, "row fleet: --hosts: %s\n", problem->c_str());
-        return;
-      }
-      const auto parts = load_hosts(o->hosts, *plan);
-      if (const auto* problems = std::get_if<std::vector<scenario::Problem>>(&parts)) {
-        for (const auto& p : *problems) std::fprintf(stderr, "row fleet: %s\n", to_string(p).c_str());
-        return;
-      }
-      const auto& all = std::get<std::vector<HostPart>>(parts);
-      if (o->part >= all.size()) {
-        std::fprintf(stderr, "row fleet: --part %zu: %s has parts 0 to %zu\n", o->part, o->hosts.c_str(),
-                     all.size() - 1);
-        return;
-      }
-      mine = all[o->part];
-      if (!child.network) child.network = mine->network;  // the command line wins over the file
-    }
-
-    std::printf("row fleet: scenario %s, %zu vehicles, vendor %s, %s steps of %.3f s for %.1f s, seed %llu, domain %d\n",
-                plan->name.c_str(), plan->vehicles.size(), plan->vendor.c_str(),
-                plan->clock == scenario::ClockMode::lockstep ? "lockstep" : "real-time", to_seconds(plan->step),
-                to_seconds(plan->until), static_cast<unsigned long long>(plan->seed), plan->domain_id);
-    if (mine) {
-      std::string ids;
-      for (const auto i : mine->vehicles) ids += (ids.empty() ? "" : ", ") + plan->vehicles[i].setup.id;
-      std::printf("row fleet: part %zu (%s) of %s: %zu vehicles (%s), network %s%s\n", o->part, mine->name.c_str(),
-                  o->hosts.c_str(), mine->vehicles.size(), ids.empty() ? "none" : ids.c_str(),
-                  child.network->c_str(), o->part == 0 ? "; the clock master, referee and recorder" : "");
-    }
-    std::fflush(stdout);
-    FleetSettings settings;
-    settings.vehicle_args = child.as_args();
-    settings.self_exe = self_exe();
-    settings.startup_bound = std::chrono::milliseconds{static_cast<long long>(o->startup_s * 1000)};
-    settings.step_bound = std::chrono::milliseconds{static_cast<long long>(o->step_s * 1000)};
-    settings.loss_bound = std::chrono::milliseconds{static_cast<long long>(o->loss_s * 1000)};
-    settings.spawn_interval = std::chrono::milliseconds{static_cast<long long>(o->spawn_interval_s * 1000)};
-    settings.progress = !o->quiet && ::isatty(2);
-    settings.spawn = !o->no_spawn;
-    settings.secure = o->plan.secure;  // docs/security.md
-    settings.vendor_config = o->vendor_config;  // a progress line only where a person watches
-    settings.network = child.network;
-    if (mine) settings.own_vehicles = mine->vehicles;
-    if (mine && o->part > 0) {  // only this host's vehicles: the clock master, referee and recorder run on part 0
-      const FleetResult r = run_part(*plan, settings, stop);
+    if (!load_host_part(*o, *plan, child, mine)) return;
+    print_run_header(*o, *plan, child, mine);
+    const FleetSettings settings = fleet_settings(*o, child, mine);
+    if (mine && o->part > 0) {
+      context.exit_code = run_other_part(*o, *plan, settings, stop);
       if (!scratch.empty()) std::filesystem::remove_all(scratch);
-      std::printf("Part %zu: %s after %.2f s wall\n", o->part,
-                  r.end == FleetResult::End::completed ? "every vehicle left" : r.why.c_str(), r.wall_s);
-      for (const auto& line : r.vehicle_exits) std::printf("  %s\n", line.c_str());
-      context.exit_code = r.end == FleetResult::End::completed     ? 0
-                          : r.end == FleetResult::End::interrupted ? 4
-                          : r.end == FleetResult::End::setup_error ? 2
-                                                                   : 3;
       return;
     }
-
-    fleet::RunJudge judge(*plan);
-    const std::string trace_path = !o->trace.empty() ? o->trace : default_trace_name(*plan);
-    auto recorder = open_recorder(trace_path, *plan);
-    if (!recorder) return;
-    const FleetResult r = run_fleet(
-        *plan, settings, stop,
-        [&](fleet::Step k, const std::vector<Message>& messages) {
-          for (const auto& m : messages) recorder->write(k, m);
-          if (o->watch) watch_step(k, messages);
-          recorder->flush();  // a fleet killed mid-run leaves a trace readable up to its last released step
-          judge.add_step(k, messages);
-        },
-        [&](const fleet::LostVehicle& l) { judge.add_lost(l); });  // before the step it was lost in is judged
-    for (const auto& l : r.lost) judge.add_lost(l);
-    if (!scratch.empty()) std::filesystem::remove_all(scratch);
-    const Referee& referee = judge.referee();
-    print_summary(*plan, r, judge);
-    const auto unmet = judge.unmet();
-    print_expectations(*plan, unmet);
-    print_trust(*plan, o->plan.secure.has_value());
-    recorder->write_events(events_of(judge, r, unmet));
-    if (auto error = recorder->close()) std::fprintf(stderr, "row fleet: trace: %s\n", error->c_str());
-    print_trace_line(trace_path);
-    switch (r.end) {
-      case FleetResult::End::completed: context.exit_code = to_int(referee.collisions().empty() ? ExitCode::ok : ExitCode::failed); break;
-      case FleetResult::End::interrupted: context.exit_code = to_int(ExitCode::interrupted); break;
-      case FleetResult::End::setup_error: context.exit_code = to_int(ExitCode::usage); break;
-      default: context.exit_code = to_int(ExitCode::run_failed); break;
-    }
-    // Vehicles lost mid-run fail the run unless the scenario expected to lose them.
-    const bool lost_unexpected = std::any_of(r.lost.begin(), r.lost.end(), [&](const fleet::LostVehicle& l) {
-      return std::find(plan->expect.lost.begin(), plan->expect.lost.end(), l.id) == plan->expect.lost.end();
-    });
-    const bool exits_unexpected = r.vehicle_exits.size() > r.lost.size();
-    if (r.end == FleetResult::End::completed && (lost_unexpected || exits_unexpected)) context.exit_code = to_int(ExitCode::run_failed);
-    if (context.exit_code <= to_int(ExitCode::failed) && !unmet.empty()) context.exit_code = to_int(ExitCode::unmet);
+    context.exit_code = run_whole(*o, *plan, settings, stop, scratch);
   });
 }
 

@@ -1,6 +1,9 @@
 // row vehicle: one process is one vehicle of a scenario, stepped by the lockstep clock over DDS.
+#include <functional>
 #include <iostream>
+#include <memory>
 #include <thread>
+#include <variant>
 
 #include "commands.hpp"
 #include "option_checks.hpp"
@@ -10,19 +13,133 @@
 
 namespace row::cli {
 
-void add_vehicle(CLI::App& app, Context& context) {
-  struct Options {
-    PlanOptions plan;
-    std::string id;
-    std::optional<std::size_t> index;
-    std::string vendor_config;
-    int wait_bound_ms = 10000;
-    std::optional<std::int64_t> epoch_ns;
-    bool join = false;
-    double segment_length_m = 0.0;
+namespace {
+
+/// `row vehicle`'s options.
+struct VehicleOptions {
+  PlanOptions plan;
+  std::string id;
+  std::optional<std::size_t> index;
+  std::string vendor_config;
+  int wait_bound_ms = 10000;
+  std::optional<std::int64_t> epoch_ns;
+  bool join = false;
+  double segment_length_m = 0.0;
+};
+
+/// The vehicle's participant: loopback unless --network or --vendor-config says otherwise; secure with --secure.
+/// @return the transport, or why it could not be opened.
+std::variant<std::unique_ptr<transport::Transport>, std::string> open_vehicle_transport(
+    const VehicleOptions& options, const scenario::Plan& plan, const scenario::PlannedVehicle& me) {
+  transport::BackendConfig config;
+  config.segment_length_m = options.segment_length_m;
+  // Real time: the newest state supersedes the old, so this vehicle reads states best-effort (no ACKNACKs, no
+  // repairs; docs/transport.md). Lockstep needs every state of a step: reliable, the default.
+  config.best_effort_state = plan.clock == scenario::ClockMode::realtime;
+  config.domain_id = plan.domain_id;
+  config.participant_name = me.setup.id;
+  config.vendor_config_file = options.vendor_config;
+  config.subscriptions = fleet::vehicle_subscriptions();  // all but the step reports, which only the master reads
+  if (options.plan.secure) use_security(*options.plan.secure, me.setup.id, config);            // docs/security.md
+  if (auto problem = apply_network(options.plan.network, me.vendor, config)) return *problem;  // docs/deployment.md
+  auto opened = transport::Transport::open(me.vendor, config);
+  if (auto* e = std::get_if<transport::Error>(&opened)) return e->message;
+  return std::move(std::get<std::unique_ptr<transport::Transport>>(opened));
+}
+
+/// How long a secure Fast DDS vehicle tries to join with one participant before it starts over with a new one.
+constexpr std::chrono::milliseconds kSecureFastDdsRejoin{15000};
+
+/// The join of a real-time fleet (`--join`). With DDS Security on Fast DDS 2.9, two participants that start
+/// together sometimes never complete their handshake and never hear each other (docs/security.md, "Known issue"):
+/// such a vehicle, that has not heard every vehicle within 15 s, starts over with a new participant (`open`),
+/// while its wait bound lasts (a vehicle that reported ready never does: a second ready report would look like
+/// another run's; the fleet starts its own participant over instead). Every other vehicle joins once.
+fleet::VehicleExit join(const VehicleOptions& options, const scenario::PlannedVehicle& me,
+                        const std::atomic<bool>& stop, std::chrono::milliseconds wait_bound,
+                        const std::unique_ptr<fleet::LockstepVehicle>& runner, const std::function<bool()>& open,
+                        std::string& why) {
+  const bool may_rejoin = options.plan.secure && me.vendor == "fastdds";
+  const auto deadline = std::chrono::steady_clock::now() + wait_bound;
+  for (;;) {
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    const auto attempt = may_rejoin ? std::min(left, kSecureFastDdsRejoin) : left;
+    const fleet::VehicleExit result = runner->join_realtime(stop, why, std::max(attempt, std::chrono::milliseconds{1}));
+    if (result != fleet::VehicleExit::clock_lost || !may_rejoin || runner->ready() || attempt >= left) {
+      return result;
+    }
+    std::cerr << "row vehicle " << me.setup.id << ": starting over with a new participant: " << why << '\n';
+    if (!open()) return fleet::VehicleExit::setup_error;
+  }
+}
+
+/// One vehicle of `plan` (its index) as this process: its transport opened, then run in lockstep or real time.
+/// @return the exit code (fleet::VehicleExit).
+int run_vehicle(const VehicleOptions& options, const scenario::Plan& plan, std::size_t index,
+                const std::atomic<bool>& stop) {
+  int exit_code = static_cast<int>(fleet::VehicleExit::setup_error);
+  const auto& me = plan.vehicles[index];
+  if (options.segment_length_m > 0.0 && plan.clock != scenario::ClockMode::realtime) {
+    std::cerr << "row vehicle: --segment-length needs a real-time scenario (the lockstep clock counts every "
+                 "vehicle's samples)\n";
+    return exit_code;
+  }
+  fleet::RunnerOptions runner_options;
+  runner_options.wait_bound = std::chrono::milliseconds{options.wait_bound_ms};
+  std::unique_ptr<transport::Transport> t;
+  std::unique_ptr<fleet::LockstepVehicle> runner;
+  auto open = [&] {
+    runner.reset();
+    t.reset();
+    auto opened = open_vehicle_transport(options, plan, me);
+    if (const auto* problem = std::get_if<std::string>(&opened)) {
+      std::cerr << "row vehicle " << me.setup.id << ": " << *problem << '\n';
+      return false;
+    }
+    t = std::move(std::get<std::unique_ptr<transport::Transport>>(opened));
+    runner = std::make_unique<fleet::LockstepVehicle>(plan, index, *t, runner_options);
+    return true;
   };
-  auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("vehicle", "Run one vehicle of a scenario as this process (row fleet starts these)");
+  if (!open()) return exit_code;
+  std::string why;
+  fleet::VehicleExit result;
+  if (plan.clock == scenario::ClockMode::realtime) {
+    using namespace std::chrono;
+    if (options.join) {
+      result = join(options, me, stop, runner_options.wait_bound, runner, open, why);
+      if (result != fleet::VehicleExit::ok) {
+        std::cerr << "row vehicle " << me.setup.id << ": " << to_string(result) << ": " << why << '\n';
+        exit_code = static_cast<int>(result);
+        return exit_code;
+      }
+    }
+    // Joined: run time 0 is the instant tick 0 arrived here (loopback delivers it to every vehicle within ms).
+    const system_clock::time_point epoch{duration_cast<system_clock::duration>(nanoseconds{
+        options.epoch_ns.value_or(duration_cast<nanoseconds>(system_clock::now().time_since_epoch()).count())})};
+    fleet::RunClock clock;
+    clock.now = [epoch] { return duration_cast<Time>(system_clock::now() - epoch); };
+    clock.sleep_until = [epoch](Time at) {
+      std::this_thread::sleep_until(epoch + duration_cast<system_clock::duration>(at));
+    };
+    result = runner->run_realtime(stop, clock, why);
+  } else {
+    result = runner->run(stop, why);
+  }
+  const bool lane_change_outcome =
+      result == fleet::VehicleExit::merge_not_completed || result == fleet::VehicleExit::merge_aborted;
+  if (!why.empty() && !lane_change_outcome)
+    std::cerr << "row vehicle " << me.setup.id << ": " << to_string(result) << ": " << why << '\n';
+  exit_code = static_cast<int>(result);
+  return exit_code;
+}
+
+}  // namespace
+
+void add_vehicle(CLI::App& app, Context& context) {
+  auto o = std::make_shared<VehicleOptions>();
+  CLI::App* cmd =
+      app.add_subcommand("vehicle", "Run one vehicle of a scenario as this process (row fleet starts these)");
   o->plan.add_to(*cmd, false);
   cmd->add_option("--id", o->id, "the vehicle's id in the scenario");
   cmd->add_option("--index", o->index, "the vehicle's position in the scenario's vehicle list (instead of --id)")
@@ -45,9 +162,11 @@ void add_vehicle(CLI::App& app, Context& context) {
                   "its own and the adjacent segments; docs/transport.md); 0: off. The lockstep clock counts every "
                   "vehicle's samples and refuses it; a fleet's recorder and referee read the default partition and "
                   "then do not see this vehicle's state")
-      ->capture_default_str()->check(finite_in(0.0, 100000.0));
-  cmd->footer("Exit codes: 0 ok (a merging vehicle reached its target lane), 2 usage or setup error, 3 clock lost, "
-              "4 interrupted, 10 merge not completed, 11 merge aborted.");
+      ->capture_default_str()
+      ->check(finite_in(0.0, 100000.0));
+  cmd->footer(
+      "Exit codes: 0 ok (a merging vehicle reached its target lane), 2 usage or setup error, 3 clock lost, "
+      "4 interrupted, 10 merge not completed, 11 merge aborted.");
   cmd->callback([o, &context] {
     const auto& stop = install_stop_handlers();
     context.exit_code = static_cast<int>(fleet::VehicleExit::setup_error);
@@ -65,63 +184,7 @@ void add_vehicle(CLI::App& app, Context& context) {
       std::cerr << "row vehicle: no vehicle '" << o->id << "' (or index) in the scenario\n";
       return;
     }
-    const auto& me = plan->vehicles[index];
-    if (o->segment_length_m > 0.0 && plan->clock != scenario::ClockMode::realtime) {
-      std::cerr << "row vehicle: --segment-length needs a real-time scenario (the lockstep clock counts every "
-                   "vehicle's samples)\n";
-      return;
-    }
-    transport::BackendConfig config;
-    config.segment_length_m = o->segment_length_m;
-    // Real time: the newest state supersedes the old, so this vehicle reads states best-effort (no ACKNACKs, no
-    // repairs; docs/transport.md). Lockstep needs every state of a step: reliable, the default.
-    config.best_effort_state = plan->clock == scenario::ClockMode::realtime;
-    config.domain_id = plan->domain_id;
-    config.participant_name = me.setup.id;
-    config.vendor_config_file = o->vendor_config;
-    config.subscriptions = fleet::vehicle_subscriptions();  // all but the step reports, which only the master reads
-    if (o->plan.secure) use_security(*o->plan.secure, me.setup.id, config);  // docs/security.md
-    if (auto problem = apply_network(o->plan.network, me.vendor, config)) {  // docs/deployment.md
-      std::cerr << "row vehicle " << me.setup.id << ": " << *problem << '\n';
-      return;
-    }
-    auto opened = transport::Transport::open(me.vendor, config);
-    if (auto* e = std::get_if<transport::Error>(&opened)) {
-      std::cerr << "row vehicle " << me.setup.id << ": " << e->message << '\n';
-      return;
-    }
-    auto& t = *std::get<std::unique_ptr<transport::Transport>>(opened);
-    fleet::RunnerOptions options;
-    options.wait_bound = std::chrono::milliseconds{o->wait_bound_ms};
-    fleet::LockstepVehicle runner(*plan, index, t, options);
-    std::string why;
-    fleet::VehicleExit result;
-    if (plan->clock == scenario::ClockMode::realtime) {
-      using namespace std::chrono;
-      if (o->join) {
-        result = runner.join_realtime(stop, why);
-        if (result != fleet::VehicleExit::ok) {
-          std::cerr << "row vehicle " << me.setup.id << ": " << to_string(result) << ": " << why << '\n';
-          context.exit_code = static_cast<int>(result);
-          return;
-        }
-      }
-      // Joined: run time 0 is the instant tick 0 arrived here (loopback delivers it to every vehicle within ms).
-      const system_clock::time_point epoch{duration_cast<system_clock::duration>(
-          nanoseconds{o->epoch_ns.value_or(duration_cast<nanoseconds>(system_clock::now().time_since_epoch()).count())})};
-      fleet::RunClock clock;
-      clock.now = [epoch] { return duration_cast<Time>(system_clock::now() - epoch); };
-      clock.sleep_until = [epoch](Time at) {
-        std::this_thread::sleep_until(epoch + duration_cast<system_clock::duration>(at));
-      };
-      result = runner.run_realtime(stop, clock, why);
-    } else {
-      result = runner.run(stop, why);
-    }
-    const bool lane_change_outcome =
-        result == fleet::VehicleExit::merge_not_completed || result == fleet::VehicleExit::merge_aborted;
-    if (!why.empty() && !lane_change_outcome) std::cerr << "row vehicle " << me.setup.id << ": " << to_string(result) << ": " << why << '\n';
-    context.exit_code = static_cast<int>(result);
+    context.exit_code = run_vehicle(*o, *plan, index, stop);
   });
 }
 

@@ -8,10 +8,12 @@
 #include <map>
 #include <set>
 #include <thread>
+#include <variant>
 
 #include "children.hpp"
 #include "plan_options.hpp"
 #include "row/fleet/foreign_run.hpp"
+#include "row/fleet/lockstep_supervisor.hpp"
 #include "row/fleet/vehicle_runner.hpp"
 #include "row/transport/transport.hpp"
 
@@ -71,14 +73,50 @@ std::set<VehicleId> ids_of(const scenario::Plan& plan) {
 /// Real time, before the clock starts: the lockstep join (docs/fleet.md). Waits until every vehicle has reported
 /// ready (it holds every other's initial state), within the start-up bound, then writes tick 0: run time 0 is now.
 /// The initial states read meanwhile go to `initial`. @return the epoch, or std::nullopt with `result` saying why.
+/// Opens the fleet's participant anew; on failure sets `result` to a set-up error and returns null.
+using FleetReopen = std::function<std::unique_ptr<transport::Transport>(FleetResult& result)>;
+
+/// @return the ids not in `ready`, in id order.
+std::vector<VehicleId> missing_from(const std::set<VehicleId>& ids, const std::set<VehicleId>& ready) {
+  std::vector<VehicleId> missing;
+  for (const auto& id : ids) {
+    if (ready.count(id) == 0) missing.push_back(id);
+  }
+  return missing;
+}
+
+/// How long a secure Fast DDS fleet waits for the join with one participant before it starts over with a new one
+/// (docs/security.md, "Known issue"); its vehicles do the same (row vehicle).
+constexpr std::chrono::milliseconds kSecureFastDdsRestart{15000};
+
+bool restarts_secure_fastdds(const scenario::Plan& plan, const FleetSettings& settings) {
+  return settings.secure.has_value() && plan.vendor == "fastdds";
+}
+
 std::optional<std::chrono::system_clock::time_point> await_realtime_join(
-    const scenario::Plan& plan, const FleetSettings& settings, const std::atomic<bool>& stop, transport::Transport& t,
-    Children& children, fleet::ForeignRunWatch& watch, std::vector<Message>& initial, FleetResult& result,
-    Clock::time_point started) {
+    const scenario::Plan& plan, const FleetSettings& settings, const std::atomic<bool>& stop,
+    std::unique_ptr<transport::Transport>& transport, const FleetReopen& reopen, Children& children,
+    fleet::ForeignRunWatch& watch, std::vector<Message>& initial, FleetResult& result, Clock::time_point started) {
   const std::set<VehicleId> ids = ids_of(plan);
   std::set<VehicleId> ready;
   std::vector<transport::Incoming> in;
+  auto attempt_start = Clock::now();
   while (ready.size() < ids.size()) {
+    if (restarts_secure_fastdds(plan, settings) && Clock::now() - attempt_start > kSecureFastDdsRestart) {
+      // The fleet's participant may be half of a pair whose handshake never completes (docs/security.md, "Known
+      // issue"): a new participant, a new watch (the vehicles' ready reports come again to it), the same bound.
+      std::fprintf(stderr, "row fleet: starting over with a new participant: not ready after %lld ms from %s\n",
+                   static_cast<long long>(
+                       std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - attempt_start).count()),
+                   join(missing_from(ids, ready)).c_str());
+      transport.reset();
+      transport = reopen(result);
+      if (!transport) return std::nullopt;
+      watch = fleet::ForeignRunWatch(ids);
+      ready.clear();
+      attempt_start = Clock::now();
+    }
+    transport::Transport& t = *transport;
     if (stop.load()) {
       result.end = FleetResult::End::interrupted;
       result.why = "interrupted";
@@ -107,17 +145,13 @@ std::optional<std::chrono::system_clock::time_point> await_realtime_join(
     }
     if (result.end != FleetResult::End::completed) return std::nullopt;
     if (Clock::now() - started > settings.startup_bound) {
-      std::vector<VehicleId> missing;
-      for (const auto& id : ids) {
-        if (ready.count(id) == 0) missing.push_back(id);
-      }
       result.end = FleetResult::End::stalled;
       result.why = "start-up: not ready within " + std::to_string(settings.startup_bound.count()) + " ms from " +
-                   join(missing);
+                   join(missing_from(ids, ready));
       return std::nullopt;
     }
   }
-  t.publish(ClockTick{0, Time{0}, 0}, Time{0});
+  transport->publish(ClockTick{0, Time{0}, 0}, Time{0});
   const auto epoch = std::chrono::system_clock::now();
   watch.started();
   result.ready_s = std::chrono::duration<double>(Clock::now() - started).count();
@@ -161,9 +195,9 @@ class RealtimeLiveness {
 /// @return whether a vehicle ended as a vehicle may: ran to the end, with or without its lane change.
 bool lane_change_outcome(const ChildExit& e) {
   using fleet::VehicleExit;
-  return e.signal == 0 && (e.code == static_cast<int>(VehicleExit::ok) ||
-                           e.code == static_cast<int>(VehicleExit::merge_not_completed) ||
-                           e.code == static_cast<int>(VehicleExit::merge_aborted));
+  return e.signal == 0 &&
+         (e.code == static_cast<int>(VehicleExit::ok) || e.code == static_cast<int>(VehicleExit::merge_not_completed) ||
+          e.code == static_cast<int>(VehicleExit::merge_aborted));
 }
 
 // Real time: no clock master. Step k is released once the wall clock is two steps and a grace period past it,
@@ -217,7 +251,8 @@ void run_realtime_observer(const scenario::Plan& plan, const FleetSettings& sett
     }
     if (refuse_foreign(watch, plan, t, result)) return;
     for (const auto& id : liveness.silent(settings.loss_bound)) {
-      lose(id, std::max<fleet::Step>(next, 0), "no state within " + std::to_string(settings.loss_bound.count()) + " ms");
+      lose(id, std::max<fleet::Step>(next, 0),
+           "no state within " + std::to_string(settings.loss_bound.count()) + " ms");
       children.kill_one(id);  // ours and stopped or frozen: it must not come back into the run it left
     }
     while (next < last && run_time > fleet::step_time(next + 2, plan.step) + grace) {
@@ -266,7 +301,6 @@ bool starts(const FleetSettings& settings, std::size_t i) {
   return std::find(own.begin(), own.end(), i) != own.end();
 }
 
-
 /// Starts this host's vehicles, one every settings.spawn_interval (all at once when it is zero or the run is real
 /// time): call start_due() from the supervision loop.
 class Spawner {
@@ -281,9 +315,9 @@ class Spawner {
     while (next_ < plan_.vehicles.size() && (!paced_ || Clock::now() >= due_)) {
       const std::size_t i = next_++;
       skip();
-      if (auto error = children_.spawn(plan_.vehicles[i].setup.id,
-                                         vehicle_argv(settings_, i, plan_.clock == scenario::ClockMode::realtime,
-                                                      epoch_ns_))) {
+      if (auto error =
+              children_.spawn(plan_.vehicles[i].setup.id,
+                              vehicle_argv(settings_, i, plan_.clock == scenario::ClockMode::realtime, epoch_ns_))) {
         return error;
       }
       due_ = Clock::now() + settings_.spawn_interval;
@@ -333,8 +367,8 @@ FleetResult run_part(const scenario::Plan& plan, const FleetSettings& settings, 
     if (!exits.empty() && !first_exit) first_exit = Clock::now();
     if (first_exit && Clock::now() - *first_exit > follow) {
       result.end = FleetResult::End::stalled;
-      result.why = std::to_string(children.running()) + " vehicles still running " +
-                   std::to_string(follow.count()) + " ms after the first one left";
+      result.why = std::to_string(children.running()) + " vehicles still running " + std::to_string(follow.count()) +
+                   " ms after the first one left";
       break;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds{100});
@@ -352,105 +386,67 @@ FleetResult run_part(const scenario::Plan& plan, const FleetSettings& settings, 
   return result;
 }
 
-FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings, const std::atomic<bool>& stop,
-                      const fleet::StepSink& on_step, const LossSink& on_lost) {
-  FleetResult result;
-  const auto started = Clock::now();
-  const fleet::Step last = plan.until / plan.step;
-  auto finish = [&](FleetResult r) {
-    r.wall_s = std::chrono::duration<double>(Clock::now() - started).count();
-    if (settings.progress) std::fprintf(stderr, "\n");
-    return r;
-  };
-
-  if (plan.vendor == "inproc") {
-    // In-process, every vehicle alive writes its state in every step: one that wrote none was crashed or frozen
-    // by its fault agent in that step (run_inproc says which at the end).
-    std::set<VehicleId> alive;
-    std::set<VehicleId> gone;
-    result.lost = fleet::run_inproc(plan, [&](fleet::Step k, const std::vector<Message>& m) {
-      std::set<VehicleId> heard;
-      for (const auto& x : m) {
-        if (const auto* s = std::get_if<VehicleState>(&x)) heard.insert(s->id);
-      }
-      for (const auto& id : alive) {
-        if (heard.count(id) > 0 || !gone.insert(id).second || !on_lost) continue;
-        on_lost({id, k, "no state in step " + std::to_string(k)});
-      }
-      alive = std::move(heard);
-      on_step(k, m);
-      result.steps = k + 1;
-    });
-    if (on_lost) {
-      for (const auto& l : result.lost) on_lost(l);  // the reasons
+/// Lockstep: what the fleet read, filed: reports to the clock master, a tick (another master's) and any sample of a
+/// vehicle not in the scenario or a late initial state to the watch for another run, the rest for release.
+void file_samples(const scenario::Plan& plan, const std::vector<transport::Incoming>& in,
+                  fleet::LockstepSupervisor& run, fleet::ForeignRunWatch& watch, fleet::ForeignIds& foreign,
+                  Duration now, FleetResult& result) {
+  for (const auto& item : in) {
+    const auto* m = std::get_if<Message>(&item);
+    if (!m) continue;
+    if (const auto* r = std::get_if<StepReport>(m)) {
+      watch.on_report(*r);
+      run.on_report(*r, now);
+    } else if (const auto* tick = std::get_if<ClockTick>(m)) {
+      watch.on_tick(*tick);
+    } else if (foreign.foreign(*m)) {
+      result.foreign = foreign.ids();  // counted in no step: filed, it would complete a step early
+    } else if (initial_state(*m, plan) && run.awaited() >= 0) {  // tick 0 waited for every initial state
+      watch.on_late_initial_state(sender_of(*m));
+    } else {
+      run.on_sample(*m);
     }
-    return finish(result);
   }
+}
 
-  transport::BackendConfig config;
-  config.domain_id = plan.domain_id;
-  config.participant_name = "fleet";
-  config.vendor_config_file = settings.vendor_config;
-  if (settings.secure) use_security(*settings.secure, "fleet", config);  // docs/security.md
-  const std::string vendor = plan.vendor == "mixed" ? "cyclonedds" : plan.vendor;
-  if (auto problem = apply_network(settings.network, vendor, config)) {  // docs/deployment.md
-    result.end = FleetResult::End::setup_error;
-    result.why = *problem;
-    return finish(result);
+/// Lockstep: vehicle processes that ended. A vehicle leaves only after the closing tick, so any exit now is early:
+/// lost, and the others go on (crashed or killed mid-run), or the run fails (the supervisor says which).
+void on_exits(const scenario::Plan& plan, const std::vector<ChildExit>& exits, fleet::LockstepSupervisor& run,
+              const std::function<void(const fleet::LostVehicle&)>& lost, FleetResult& result) {
+  for (const auto& e : exits) {
+    const fleet::Step awaited = run.awaited();
+    if (const auto l = run.on_exit(e.name, e.describe())) {
+      lost(*l);
+      note_exit(result, e, fleet::step_time(awaited, plan.step));
+      continue;
+    }
+    result.end = FleetResult::End::vehicle_failed;
+    result.why = "vehicle " + e.describe() + " before the end of the run";
+    note_exit(result, e, fleet::step_time(std::max<fleet::Step>(awaited, 0), plan.step));
   }
-  auto opened = transport::Transport::open(vendor, config);
-  if (auto* e = std::get_if<transport::Error>(&opened)) {
-    result.end = FleetResult::End::setup_error;
-    result.why = e->message;
-    return finish(result);
-  }
-  auto& t = *std::get<std::unique_ptr<transport::Transport>>(opened);
+}
 
+/// Lockstep: the clock master's loop over the supervisor (row/fleet/lockstep_supervisor.hpp): reads the transport
+/// and the children, feeds the supervisor with the time, publishes its ticks and ends the vehicles it loses.
+void run_lockstep(const scenario::Plan& plan, const FleetSettings& settings, const std::atomic<bool>& stop,
+                  transport::Transport& t, Children& children, Spawner& spawner, fleet::ForeignRunWatch& watch,
+                  Clock::time_point started, const fleet::StepSink& on_step, const LossSink& on_lost,
+                  FleetResult& result) {
+  const fleet::Step last = plan.until / plan.step;
+  const auto elapsed = [started] { return std::chrono::duration_cast<Duration>(Clock::now() - started); };
   std::vector<VehicleId> ids;
   for (const auto& v : plan.vehicles) ids.push_back(v.setup.id);
-  fleet::ClockMaster master(ids, plan.step, last);
-  fleet::StepObserver observer(plan.step);
+  fleet::LockstepSupervisor run(ids, plan.step, last,
+                                {settings.startup_bound, settings.step_bound, settings.loss_bound}, elapsed());
   fleet::ForeignIds foreign(plan);
-  // A vehicle the run goes on without, from step l.step on: the clock waits for it no more, and none of its samples
-  // from that step on is part of the run (they are counted in no step's total).
-  auto lose = [&](fleet::LostVehicle l) {
-    // A vehicle that exited after reporting the awaited step had its samples of that step counted: it left the
-    // run from the next one.
-    const auto missing = master.missing();
-    if (std::find(missing.begin(), missing.end(), l.id) == missing.end()) ++l.step;
-    master.drop(l.id);
-    observer.drop(l.id, l.step);
+  auto lost = [&](const fleet::LostVehicle& l) {
     if (on_lost) on_lost(l);
-    result.lost.push_back(std::move(l));
+    result.lost.push_back(l);
   };
-
-  Children children;
-  // Lockstep ignores the epoch, and real time starts at the fleet's tick 0 after the join (--join).
-  const auto epoch_ns =
-      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
-          .count();
-  Spawner spawner(plan, settings, epoch_ns, children);
-  if (auto error = spawner.start_due()) {
-    result.end = FleetResult::End::setup_error;
-    result.why = *error;
-    children.end_all(std::chrono::milliseconds{2000});
-    return finish(result);
-  }
-
-  std::vector<transport::Incoming> in;
-  const bool lockstep = plan.clock == scenario::ClockMode::lockstep;
-  fleet::ForeignRunWatch watch(ids_of(plan));
-  if (!lockstep) {
-    std::vector<Message> initial;
-    if (const auto epoch = await_realtime_join(plan, settings, stop, t, children, watch, initial, result, started)) {
-      run_realtime_observer(plan, settings, stop, t, children, watch, *epoch, initial, on_step, on_lost, result);
-    }
-  }
   auto last_progress = Clock::now();
-  auto awaited_since = Clock::now();
-  fleet::Step awaited = master.awaited();
   Time now{0};
-  while (lockstep && !(master.finished() && observer.released_through() >= last - 1)) {
+  std::vector<transport::Incoming> in;
+  while (!run.finished()) {
     if (stop.load()) {
       result.end = FleetResult::End::interrupted;
       result.why = "interrupted";
@@ -464,88 +460,92 @@ FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings,
     t.wait_for(std::chrono::milliseconds{20});
     in.clear();
     t.drain(now, in);
-    for (const auto& item : in) {
-      const auto* m = std::get_if<Message>(&item);
-      if (!m) continue;
-      if (const auto* r = std::get_if<StepReport>(m)) {
-        watch.on_report(*r);
-        master.on_report(*r);
-      } else if (const auto* tick = std::get_if<ClockTick>(m)) {
-        watch.on_tick(*tick);
-      } else if (foreign.foreign(*m)) {
-        result.foreign = foreign.ids();  // counted in no step: filed, it would complete a step early
-      } else if (initial_state(*m, plan) && master.awaited() >= 0) {  // tick 0 waited for every initial state
-        watch.on_late_initial_state(sender_of(*m));
-      } else {
-        observer.add(*m);
-      }
-    }
+    file_samples(plan, in, run, watch, foreign, elapsed(), result);
     if (refuse_foreign(watch, plan, t, result)) break;
-    observer.release(master, [&](fleet::Step k, const std::vector<Message>& messages) {
+    run.release([&](fleet::Step k, const std::vector<Message>& messages) {
       on_step(k, messages);
       result.steps = k + 1;
     });
-    // The fleet's own readers are readers like the vehicles': a writer keeps only the last few samples of each
-    // instance (keep-last), so the clock must not run ahead of what the recorder has: tick k only once every sample
-    // up to step k - 3 has arrived here (for ticks 0-2: every initial state).
-    for (;;) {
-      const fleet::Step next = master.awaited() + 1;
-      if (observer.released_through() < std::max<fleet::Step>(-1, next - 3)) break;
-      const auto tick = master.due();
-      if (!tick) break;
-      now = tick->time;
-      t.publish(*tick, now);
-      if (tick->step == 0) {  // every vehicle has heard every other's initial state: discovery is over
+    for (const ClockTick& tick : run.due_ticks(elapsed())) {
+      now = tick.time;
+      t.publish(tick, now);
+      if (tick.step == 0) {  // every vehicle has heard every other's initial state: discovery is over
         result.ready_s = std::chrono::duration<double>(Clock::now() - started).count();
         watch.started();
         print_join(ids.size(), *result.ready_s);
       }
     }
-    if (master.awaited() != awaited) {
-      awaited = master.awaited();
-      awaited_since = Clock::now();
-    }
     // Some vehicles reported the awaited step and some did not, for longer than the loss bound: the silent ones are
     // lost (frozen, cut off), and the run goes on without them.
-    const auto missing = master.missing();
-    if (awaited >= 0 && !missing.empty() && missing.size() < master.vehicles().size() &&
-        Clock::now() - awaited_since > settings.loss_bound) {
-      for (const auto& id : missing) {
-        lose({id, awaited, "no report within " + std::to_string(settings.loss_bound.count()) + " ms"});
-        children.kill_one(id);  // ours and only slow: it must not go on writing into the run it left
+    const auto verdict = run.on_deadline(elapsed());
+    if (!verdict.lost.empty()) {
+      for (const auto& l : verdict.lost) {
+        lost(l);
+        children.kill_one(l.id);  // ours and only slow: it must not go on writing into the run it left
       }
-      awaited_since = Clock::now();
       continue;
     }
-    const auto bound = awaited < 0 ? settings.startup_bound : settings.step_bound;
-    if (Clock::now() - awaited_since > bound) {
+    if (verdict.stalled) {
       result.end = FleetResult::End::stalled;
-      result.why = (awaited < 0 ? std::string("start-up: not ready within ") : "step " + std::to_string(awaited) +
-                                                                                   ": no report within ") +
-                   std::to_string(bound.count()) + " ms from " + join(master.missing());
+      result.why = *verdict.stalled;
       break;
     }
-    for (const auto& e : children.poll()) {  // a vehicle leaves only after the closing tick: any exit now is early
-      if (awaited >= 0 && master.vehicles().count(e.name) > 0 && master.vehicles().size() > 1) {
-        lose({e.name, awaited, "exited: " + e.describe()});  // crashed or killed mid-run: lost, the others go on
-        note_exit(result, e, fleet::step_time(awaited, plan.step));
-        continue;
-      }
-      result.end = FleetResult::End::vehicle_failed;
-      result.why = "vehicle " + e.describe() + " before the end of the run";
-      note_exit(result, e, fleet::step_time(std::max<fleet::Step>(awaited, 0), plan.step));
-    }
+    on_exits(plan, children.poll(), run, lost, result);
     if (result.end != FleetResult::End::completed) break;
     if (settings.progress && Clock::now() - last_progress > std::chrono::milliseconds{250}) {
-      show_progress(observer.released_through(), last, plan);
+      show_progress(run.released_through(), last, plan);
       last_progress = Clock::now();
     }
   }
-  if (settings.progress) show_progress(observer.released_through(), last, plan);
-  if (lockstep && result.end == FleetResult::End::completed) {
+  if (settings.progress) show_progress(run.released_through(), last, plan);
+  if (result.end == FleetResult::End::completed) {
     t.publish(ClockTick{static_cast<std::uint64_t>(last), fleet::step_time(last, plan.step), 0}, now);  // closing
   }
+}
 
+/// `--vendor inproc`: the run in this process (fleet::run_inproc), its losses reported as a fleet's.
+void run_inproc_fleet(const scenario::Plan& plan, const fleet::StepSink& on_step, const LossSink& on_lost,
+                      FleetResult& result) {
+  // In-process, every vehicle alive writes its state in every step: one that wrote none was crashed or frozen
+  // by its fault agent in that step (run_inproc says which at the end).
+  std::set<VehicleId> alive;
+  std::set<VehicleId> gone;
+  result.lost = fleet::run_inproc(plan, [&](fleet::Step k, const std::vector<Message>& m) {
+    std::set<VehicleId> heard;
+    for (const auto& x : m) {
+      if (const auto* s = std::get_if<VehicleState>(&x)) heard.insert(s->id);
+    }
+    for (const auto& id : alive) {
+      if (heard.count(id) > 0 || !gone.insert(id).second || !on_lost) continue;
+      on_lost({id, k, "no state in step " + std::to_string(k)});
+    }
+    alive = std::move(heard);
+    on_step(k, m);
+    result.steps = k + 1;
+  });
+  if (on_lost) {
+    for (const auto& l : result.lost) on_lost(l);  // the reasons
+  }
+}
+
+/// The fleet's own participant (clock master, recorder, referee): loopback unless --network says otherwise.
+/// @return the transport, or why it could not be opened.
+std::variant<std::unique_ptr<transport::Transport>, std::string> open_fleet_transport(const scenario::Plan& plan,
+                                                                                      const FleetSettings& settings) {
+  transport::BackendConfig config;
+  config.domain_id = plan.domain_id;
+  config.participant_name = "fleet";
+  config.vendor_config_file = settings.vendor_config;
+  if (settings.secure) use_security(*settings.secure, "fleet", config);  // docs/security.md
+  const std::string vendor = plan.vendor == "mixed" ? "cyclonedds" : plan.vendor;
+  if (auto problem = apply_network(settings.network, vendor, config)) return *problem;  // docs/deployment.md
+  auto opened = transport::Transport::open(vendor, config);
+  if (auto* e = std::get_if<transport::Error>(&opened)) return e->message;
+  return std::move(std::get<std::unique_ptr<transport::Transport>>(opened));
+}
+
+/// The run's end: every child ended and reaped; an exit that is neither a lane-change outcome nor ours is noted.
+void reap(const scenario::Plan& plan, Children& children, FleetResult& result) {
   // Lost vehicles are no part of the run's end: a stopped or frozen one would never exit by itself.
   for (const auto& l : result.lost) children.kill_one(l.id);
   // Let the vehicles finish by themselves after a complete run; end them otherwise. Every child is reaped.
@@ -558,6 +558,58 @@ FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings,
     if (result.end != FleetResult::End::completed && e.signal == SIGKILL) continue;  // we ended it
     note_exit(result, e, fleet::step_time(result.steps, plan.step));  // seen after the run's last released step
   }
+}
+
+FleetResult run_fleet(const scenario::Plan& plan, const FleetSettings& settings, const std::atomic<bool>& stop,
+                      const fleet::StepSink& on_step, const LossSink& on_lost) {
+  FleetResult result;
+  const auto started = Clock::now();
+  auto finish = [&](FleetResult r) {
+    r.wall_s = std::chrono::duration<double>(Clock::now() - started).count();
+    if (settings.progress) std::fprintf(stderr, "\n");
+    return r;
+  };
+
+  if (plan.vendor == "inproc") {
+    run_inproc_fleet(plan, on_step, on_lost, result);
+    return finish(result);
+  }
+
+  const FleetReopen open = [&plan, &settings](FleetResult& r) -> std::unique_ptr<transport::Transport> {
+    auto opened = open_fleet_transport(plan, settings);
+    if (auto* t = std::get_if<std::unique_ptr<transport::Transport>>(&opened)) return std::move(*t);
+    r.end = FleetResult::End::setup_error;
+    r.why = std::get<std::string>(opened);
+    return nullptr;
+  };
+  std::unique_ptr<transport::Transport> transport = open(result);
+  if (!transport) return finish(result);
+
+  Children children;
+  // Lockstep ignores the epoch, and real time starts at the fleet's tick 0 after the join (--join).
+  const auto epoch_ns =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+  Spawner spawner(plan, settings, epoch_ns, children);
+  if (auto error = spawner.start_due()) {
+    result.end = FleetResult::End::setup_error;
+    result.why = *error;
+    children.end_all(std::chrono::milliseconds{2000});
+    return finish(result);
+  }
+
+  fleet::ForeignRunWatch watch(ids_of(plan));
+  if (plan.clock == scenario::ClockMode::lockstep) {
+    run_lockstep(plan, settings, stop, *transport, children, spawner, watch, started, on_step, on_lost, result);
+  } else {
+    std::vector<Message> initial;
+    if (const auto epoch =
+            await_realtime_join(plan, settings, stop, transport, open, children, watch, initial, result, started)) {
+      run_realtime_observer(plan, settings, stop, *transport, children, watch, *epoch, initial, on_step, on_lost,
+                            result);
+    }
+  }
+
+  reap(plan, children, result);
   return finish(result);
 }
 

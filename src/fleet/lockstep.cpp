@@ -42,6 +42,14 @@ std::size_t StepInbox::count(Step k) const noexcept {
   return it == by_step_.end() ? 0 : it->second.size();
 }
 
+std::set<VehicleId> StepInbox::senders(Step k) const {
+  std::set<VehicleId> out;
+  if (const auto it = by_step_.find(k); it != by_step_.end()) {
+    for (const auto& m : it->second) out.insert(sender_of(m));
+  }
+  return out;
+}
+
 std::vector<Message> StepInbox::take(Step k) {
   std::vector<Message> out;
   while (!by_step_.empty() && by_step_.begin()->first <= k) {

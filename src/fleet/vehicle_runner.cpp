@@ -16,8 +16,8 @@ using Clock = std::chrono::steady_clock;
 }  // namespace
 
 std::vector<Topic> vehicle_subscriptions() {
-  return {Topic::vehicle_state, Topic::merge_intent, Topic::merge_request, Topic::merge_response, Topic::merge_status,
-          Topic::clock_tick};
+  return {Topic::vehicle_state,  Topic::merge_intent, Topic::merge_request,
+          Topic::merge_response, Topic::merge_status, Topic::clock_tick};
 }
 
 const char* to_string(VehicleExit e) noexcept {
@@ -180,7 +180,8 @@ VehicleExit LockstepVehicle::run(const std::atomic<bool>& stop, std::string& why
   }
 
   const VehicleExit end = outcome();
-  if (end == VehicleExit::merge_not_completed) why = std::string("ended in stage ") + to_string(vehicle_.strategy()->stage());
+  if (end == VehicleExit::merge_not_completed)
+    why = std::string("ended in stage ") + to_string(vehicle_.strategy()->stage());
   return end;
 }
 
@@ -193,28 +194,43 @@ VehicleExit LockstepVehicle::outcome() const {
   return VehicleExit::ok;
 }
 
-VehicleExit LockstepVehicle::join_realtime(const std::atomic<bool>& stop, std::string& why) {
+std::string LockstepVehicle::join_missing() const {
+  const std::set<VehicleId> heard = inbox_.senders(-1);
+  std::string missing;
+  for (const auto& v : plan_.vehicles) {
+    if (v.setup.id != plan_.vehicles[index_].setup.id && heard.count(v.setup.id) == 0) {
+      missing += (missing.empty() ? "" : ", ") + v.setup.id;
+    }
+  }
+  return "heard " + std::to_string(heard.size()) + " of " + std::to_string(plan_.vehicles.size() - 1) + " vehicles" +
+         (missing.empty() ? std::string() : " (not " + missing + ")");
+}
+
+VehicleExit LockstepVehicle::join_realtime(const std::atomic<bool>& stop, std::string& why,
+                                           std::chrono::milliseconds bound) {
   const std::size_t others = plan_.vehicles.size() - 1;
   const VehicleId& self = plan_.vehicles[index_].setup.id;
   const auto republish = std::chrono::milliseconds{100};
-  bool ready = false;
-  auto deadline = Clock::now() + options_.wait_bound;
+  ready_ = false;
+  auto deadline = Clock::now() + bound;
   auto next_state = Clock::now();
-  while (!latest_tick_) {  // the fleet's tick 0: every vehicle is ready
+  while (!latest_tick_) {              // the fleet's tick 0: every vehicle is ready
     if (Clock::now() >= next_state) {  // the same sample each time: receivers keep one copy (StepInbox)
       transport_.publish(vehicle_.state(), Time{0});
       next_state = Clock::now() + republish;
     }
-    if (!pump(stop)) return VehicleExit::interrupted;
-    if (!ready && inbox_.count(-1) >= others) {
+    if (!pump(stop)) {
+      why = ready_ ? "while joining: ready, no start of the run (tick 0) yet" : "while joining: " + join_missing();
+      return VehicleExit::interrupted;
+    }
+    if (!ready_ && inbox_.count(-1) >= others) {
       transport_.publish(StepReport{self, ready_report, 0}, Time{0});
-      ready = true;
-      deadline = Clock::now() + options_.wait_bound;
+      ready_ = true;
+      deadline = Clock::now() + options_.wait_bound;  // ready once: from here on only the fleet's tick 0 is awaited
     }
     if (Clock::now() > deadline) {
-      why = ready ? "no start of the run (tick 0) within " + std::to_string(options_.wait_bound.count()) + " ms"
-                  : "heard " + std::to_string(inbox_.count(-1)) + " of " + std::to_string(others) +
-                        " vehicles at start-up";
+      why = ready_ ? "no start of the run (tick 0) within " + std::to_string(options_.wait_bound.count()) + " ms"
+                   : join_missing() + " at start-up";
       return VehicleExit::clock_lost;
     }
   }
@@ -224,7 +240,7 @@ VehicleExit LockstepVehicle::join_realtime(const std::atomic<bool>& stop, std::s
 
 VehicleExit LockstepVehicle::run_realtime(const std::atomic<bool>& stop, const RunClock& clock, std::string& why) {
   const Step last = plan_.until / plan_.step;
-  Step k = std::max<Step>(0, clock.now() / plan_.step);  // a late starter joins at the current step
+  Step k = std::max<Step>(0, clock.now() / plan_.step);               // a late starter joins at the current step
   if (!joined_) publish(vehicle_.state(), step_time(k, plan_.step));  // joined: every peer has it already
   for (; k < last; ++k) {
     const Time now = step_time(k, plan_.step);
@@ -238,9 +254,9 @@ VehicleExit LockstepVehicle::run_realtime(const std::atomic<bool>& stop, const R
         if (!event->alive) {
           if (auto it = perceived_.find(event->peer); it != perceived_.end()) it->second.lost = true;
         }
-      } else if (const Message& m = std::get<Message>(item);
-                 !std::holds_alternative<ClockTick>(m) && sender_of(m) != plan_.vehicles[index_].setup.id &&
-                 written_in_step(m, plan_.step)) {
+      } else if (const Message& m = std::get<Message>(item); !std::holds_alternative<ClockTick>(m) &&
+                                                             sender_of(m) != plan_.vehicles[index_].setup.id &&
+                                                             written_in_step(m, plan_.step)) {
         inbox_.add(m);
       }
     }
@@ -260,7 +276,8 @@ VehicleExit LockstepVehicle::run_realtime(const std::atomic<bool>& stop, const R
     publish(vehicle_.state(), now);
   }
   const VehicleExit end = outcome();
-  if (end == VehicleExit::merge_not_completed) why = std::string("ended in stage ") + to_string(vehicle_.strategy()->stage());
+  if (end == VehicleExit::merge_not_completed)
+    why = std::string("ended in stage ") + to_string(vehicle_.strategy()->stage());
   return end;
 }
 

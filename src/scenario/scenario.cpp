@@ -11,12 +11,12 @@
 #include <set>
 #include <sstream>
 
-#include "row/model/areas.hpp"
 #include "row/io/input_file.hpp"
-#include "row/scenario.pb.h"
-#include "scenario_parts.hpp"
-#include "row/sim/traffic.hpp"
+#include "row/model/areas.hpp"
 #include "row/protocol/validation.hpp"
+#include "row/scenario.pb.h"
+#include "row/sim/traffic.hpp"
+#include "scenario_parts.hpp"
 
 namespace row::scenario {
 namespace {
@@ -78,9 +78,7 @@ ResponderKind responder_of(pb::Responder r) {
   }
 }
 
-bool known_vendor(const std::string& v) {
-  return v == "cyclonedds" || v == "fastdds" || v == "inproc" || v == "mixed";
-}
+bool known_vendor(const std::string& v) { return v == "cyclonedds" || v == "fastdds" || v == "inproc" || v == "mixed"; }
 
 /// Every text field of a scenario (name, vendor, ids, prefixes, expectation names): at most this many bytes of
 /// valid UTF-8. A name reaches file names, trace headers and summary lines.
@@ -136,7 +134,8 @@ void check_fields(const google::protobuf::Message& m, const google::protobuf::Te
           problem(f->name() + " " + std::to_string(value) + " is not one of " + names);
         }
       } else if (f->cpp_type() == FieldDescriptor::CPPTYPE_STRING) {
-        const std::string text = f->is_repeated() ? reflection->GetRepeatedString(m, f, i) : reflection->GetString(m, f);
+        const std::string text =
+            f->is_repeated() ? reflection->GetRepeatedString(m, f, i) : reflection->GetString(m, f);
         if (text.size() > kMaxTextBytes) {
           problem(f->name() + " is " + std::to_string(text.size()) + " bytes long, more than " +
                   std::to_string(kMaxTextBytes));
@@ -196,6 +195,182 @@ std::uint64_t vehicle_seed(std::uint64_t seed, std::size_t index) noexcept {
   return z ^ (z >> 31U);
 }
 
+namespace {
+
+/// What the checks of one scenario file share: its text's locations and the problems found so far.
+struct Reader {
+  const pb::Scenario& s;
+  Locations& where;
+  const std::string& file;
+  std::vector<Problem>& problems;
+  void problem(int line, std::string message) { problems.push_back(Problem{file, line, 0, std::move(message)}); }
+  int line(const char* field, int index = -1) { return line_of(where, s, field, index); }
+};
+
+/// The scenario's own fields: name, seed, vendor, clock, step, duration, domain, parameters.
+void read_header(Reader& r, const Overrides& overrides, Plan& plan) {
+  const pb::Scenario& s = r.s;
+  plan.name = s.name();
+  if (s.schema_version() != 1) r.problem(r.line("schema_version"), "schema_version must be 1");
+  plan.seed = overrides.seed.value_or(s.seed());
+  plan.vendor = overrides.vendor.value_or(s.vendor().empty() ? "cyclonedds" : s.vendor());
+  if (!known_vendor(plan.vendor)) {
+    r.problem(r.line("vendor"), "vendor '" + plan.vendor + "' is not cyclonedds, fastdds, inproc or mixed");
+  }
+  plan.clock = s.clock() == pb::REALTIME ? ClockMode::realtime : ClockMode::lockstep;
+  const double step_s = s.step_s() == 0.0 ? 0.1 : s.step_s();
+  if (!(std::isfinite(step_s) && step_s >= 0.001 && step_s <= 1.0)) {
+    r.problem(r.line("step_s"), "step_s must lie in [0.001, 1] s");
+  } else {
+    plan.step = from_seconds(step_s);
+  }
+  const double until_s = overrides.until_s.value_or(s.until_s() == 0.0 ? 60.0 : s.until_s());
+  if (!(std::isfinite(until_s) && until_s > 0.0 && until_s <= 86400.0)) {
+    r.problem(r.line("until_s"), "until_s must lie in (0, 86400] s");
+  } else {
+    plan.until = from_seconds(until_s);
+  }
+  plan.domain_id = static_cast<int>(s.domain_id());
+  if (s.domain_id() > 232) r.problem(r.line("domain_id"), "domain_id must be at most 232");
+  apply(s.params(), plan.params);
+  if (auto bad = validate(plan.params)) r.problem(r.line("params"), *bad);
+}
+
+/// The checks every vehicle of a plan passes, placed or generated; ids must be unique across them.
+class VehicleChecks {
+ public:
+  VehicleChecks(Reader& r, const Params& p) : r_(r), p_(p) {}
+  void check(const VehicleSetup& v, int line) {
+    if (!valid_vehicle_id(v.id)) r_.problem(line, "vehicle id '" + v.id + "' is not 1..31 of [A-Za-z0-9_-]");
+    if (!ids_.insert(v.id).second) r_.problem(line, "vehicle id '" + v.id + "' is used twice");
+    if (v.lane < 0 || v.lane >= kLaneCount) r_.problem(line, "lane " + std::to_string(v.lane) + " is not 0..3");
+    if (!speed_in_range(v.speed_mps, p_) || !speed_in_range(v.desired_speed_mps, p_)) {
+      r_.problem(line, "vehicle '" + v.id + "': speeds must lie in [0, v_max]");
+    }
+    if (!(std::abs(v.position_m) <= kMaxAbsPosition)) {
+      r_.problem(line, "vehicle '" + v.id + "': position must be finite, within +-1e7 m");
+    }
+    if (v.role == Role::merging &&
+        (v.target_lane < 0 || v.target_lane >= kLaneCount || std::abs(v.target_lane - v.lane) != 1)) {
+      r_.problem(line, "vehicle '" + v.id + "': target_lane must be a lane next to lane " + std::to_string(v.lane));
+    }
+    if (v.role == Role::driving && !(v.consent_probability >= 0.0 && v.consent_probability <= 1.0)) {
+      r_.problem(line, "vehicle '" + v.id + "': consent_probability must lie in [0, 1]");
+    }
+  }
+
+ private:
+  Reader& r_;
+  const Params& p_;
+  std::set<std::string> ids_;
+};
+
+/// One placed vehicle (`vehicles { }`), its problems reported at `line`.
+VehicleSetup placed_vehicle(Reader& r, const pb::Vehicle& in, int line, const Params& params) {
+  VehicleSetup v;
+  v.id = in.id();
+  v.lane = in.lane();
+  v.position_m = in.position_m();
+  v.speed_mps = in.speed_mps();
+  v.desired_speed_mps = in.has_desired_speed_mps() ? in.desired_speed_mps() : in.speed_mps();
+  if (in.has_merging()) {
+    v.role = Role::merging;
+    v.strategy = in.merging().strategy() == pb::RSS ? StrategyKind::rss : StrategyKind::new_strategy;
+    v.target_lane = in.merging().target_lane();
+    v.responder = responder_of(in.merging().answers().responder());
+    v.consent_probability =
+        in.merging().answers().has_consent_probability() ? in.merging().answers().consent_probability() : 1.0;
+    const double after = in.merging().merge_after_s();
+    if (!(std::isfinite(after) && after >= 0.0 && after <= 86400.0)) {
+      r.problem(line, "vehicle '" + v.id + "': merge_after_s must lie in [0, 86400]");
+    } else {
+      v.merge_after = from_seconds(after);
+    }
+  } else {
+    v.role = Role::driving;
+    v.responder = responder_of(in.driving().responder());
+    v.consent_probability = in.driving().has_consent_probability() ? in.driving().consent_probability() : 1.0;
+  }
+  if (in.has_fault()) {
+    if (auto bad = detail::fault_of(in.fault(), params, v.fault)) r.problem(line, "vehicle '" + v.id + "': " + *bad);
+  }
+  return v;
+}
+
+/// One traffic block (`traffic { }`) as a TrafficSpec, or nullopt (reported at `line`) when it cannot be
+/// generated.
+std::optional<sim::TrafficSpec> traffic_spec(Reader& r, const pb::Traffic& in, int line, const Overrides& overrides,
+                                             const Params& p, std::string& prefix) {
+  sim::TrafficSpec spec;
+  spec.lane = in.lane();
+  spec.flow_veh_h = overrides.flow_veh_h.value_or(in.flow_veh_h());
+  spec.sigma = in.has_sigma() ? in.sigma() : 0.8;
+  spec.speed_mps = in.speed_mps();
+  spec.from_m = in.from_m();
+  spec.to_m = in.to_m();
+  spec.responder = responder_of(in.driving().responder());
+  spec.consent_probability = in.driving().has_consent_probability() ? in.driving().consent_probability() : 1.0;
+  prefix = in.id_prefix().empty() ? "t" : in.id_prefix();
+  spec.id_prefix = prefix.c_str();
+  if (!(std::isfinite(spec.flow_veh_h) && spec.flow_veh_h >= 10.0 && spec.flow_veh_h <= 5000.0)) {
+    r.problem(line, "traffic flow_veh_h must lie in [10, 5000]");
+    return std::nullopt;
+  }
+  if (!(std::isfinite(spec.sigma) && spec.sigma > 0.0 && spec.sigma < 3.0)) {
+    r.problem(line, "traffic sigma must lie in (0, 3)");
+    return std::nullopt;
+  }
+  // Checked before generating: with an infinite speed the first position is infinite and the headways never
+  // move it, so generate_traffic would never end.
+  if (!speed_in_range(spec.speed_mps, p)) {
+    r.problem(line, "traffic speed_mps must lie in [0, v_max]");
+    return std::nullopt;
+  }
+  // Within the seam's range, where a spacing of a few metres is far above the doubles' resolution: further out,
+  // x -= spacing may leave x unchanged and generate_traffic would never end.
+  if (!(std::abs(spec.from_m) <= kMaxAbsPosition && std::abs(spec.to_m) <= kMaxAbsPosition && spec.from_m < spec.to_m &&
+        spec.to_m - spec.from_m <= 1.0e5)) {
+    r.problem(line, "traffic needs from_m < to_m within +-1e7 m, at most 100 km apart");
+    return std::nullopt;
+  }
+  return spec;
+}
+
+/// The vehicles of the plan: the placed ones in order, then each traffic block's. `lines` gets each vehicle's
+/// line (its own, or its block's), `explicit_seeds` the placed vehicles with a seed of their own.
+void read_vehicles(Reader& r, const Overrides& overrides, Plan& plan, std::vector<int>& lines,
+                   std::map<std::size_t, std::uint64_t>& explicit_seeds) {
+  const pb::Scenario& s = r.s;
+  const Params& p = plan.params;
+  VehicleChecks checks(r, p);
+  for (int i = 0; i < s.vehicles_size(); ++i) {
+    const int line = r.line("vehicles", i);
+    const VehicleSetup v = placed_vehicle(r, s.vehicles(i), line, plan.params);
+    checks.check(v, line);
+    plan.vehicles.push_back(PlannedVehicle{v, "", 0});
+    lines.push_back(line);
+    if (s.vehicles(i).has_seed()) explicit_seeds[plan.vehicles.size() - 1] = s.vehicles(i).seed();
+  }
+  Rng traffic_rng(plan.seed);
+  for (int i = 0; i < s.traffic_size(); ++i) {
+    const auto& in = s.traffic(i);
+    const int line = r.line("traffic", i);
+    std::string prefix;
+    const auto spec = traffic_spec(r, in, line, overrides, p, prefix);
+    if (!spec) continue;
+    Rng block = traffic_rng.split();
+    auto generated = sim::generate_traffic(*spec, p, block);
+    if (in.max_vehicles() > 0 && generated.size() > in.max_vehicles()) generated.resize(in.max_vehicles());
+    for (auto& v : generated) {
+      checks.check(v, line);
+      plan.vehicles.push_back(PlannedVehicle{std::move(v), "", 0});
+      lines.push_back(line);
+    }
+  }
+}
+
+}  // namespace
+
 PlanOrProblems parse(const std::string& text, const std::string& file, const Overrides& overrides) {
   std::vector<Problem> problems;
   pb::Scenario s;
@@ -208,152 +383,28 @@ PlanOrProblems parse(const std::string& text, const std::string& file, const Ove
     if (problems.empty()) problems.push_back(Problem{file, 0, 0, "not a valid scenario"});
     return problems;
   }
-  auto problem = [&](int line, std::string message) { problems.push_back(Problem{file, line, 0, std::move(message)}); };
   check_fields(s, &where, file, problems);
   if (!problems.empty()) return problems;  // later messages quote these texts
 
+  Reader r{s, where, file, problems};
   Plan plan;
-  plan.name = s.name();
-  if (s.schema_version() != 1) problem(line_of(where, s, "schema_version"), "schema_version must be 1");
-  plan.seed = overrides.seed.value_or(s.seed());
-  plan.vendor = overrides.vendor.value_or(s.vendor().empty() ? "cyclonedds" : s.vendor());
-  if (!known_vendor(plan.vendor)) {
-    problem(line_of(where, s, "vendor"), "vendor '" + plan.vendor + "' is not cyclonedds, fastdds, inproc or mixed");
-  }
-  plan.clock = s.clock() == pb::REALTIME ? ClockMode::realtime : ClockMode::lockstep;
-  const double step_s = s.step_s() == 0.0 ? 0.1 : s.step_s();
-  if (!(std::isfinite(step_s) && step_s >= 0.001 && step_s <= 1.0)) {
-    problem(line_of(where, s, "step_s"), "step_s must lie in [0.001, 1] s");
-  } else {
-    plan.step = from_seconds(step_s);
-  }
-  const double until_s = overrides.until_s.value_or(s.until_s() == 0.0 ? 60.0 : s.until_s());
-  if (!(std::isfinite(until_s) && until_s > 0.0 && until_s <= 86400.0)) {
-    problem(line_of(where, s, "until_s"), "until_s must lie in (0, 86400] s");
-  } else {
-    plan.until = from_seconds(until_s);
-  }
-  plan.domain_id = static_cast<int>(s.domain_id());
-  if (s.domain_id() > 232) problem(line_of(where, s, "domain_id"), "domain_id must be at most 232");
-  apply(s.params(), plan.params);
-  if (auto bad = validate(plan.params)) problem(line_of(where, s, "params"), *bad);
+  read_header(r, overrides, plan);
   if (!problems.empty()) return problems;  // later checks need valid parameters
 
-  const Params& p = plan.params;
-  std::set<std::string> ids;
-  auto check_vehicle = [&](const VehicleSetup& v, int line) {
-    if (!valid_vehicle_id(v.id)) problem(line, "vehicle id '" + v.id + "' is not 1..31 of [A-Za-z0-9_-]");
-    if (!ids.insert(v.id).second) problem(line, "vehicle id '" + v.id + "' is used twice");
-    if (v.lane < 0 || v.lane >= kLaneCount) problem(line, "lane " + std::to_string(v.lane) + " is not 0..3");
-    if (!speed_in_range(v.speed_mps, p) || !speed_in_range(v.desired_speed_mps, p)) {
-      problem(line, "vehicle '" + v.id + "': speeds must lie in [0, v_max]");
-    }
-    if (!(std::abs(v.position_m) <= kMaxAbsPosition)) {
-      problem(line, "vehicle '" + v.id + "': position must be finite, within +-1e7 m");
-    }
-    if (v.role == Role::merging &&
-        (v.target_lane < 0 || v.target_lane >= kLaneCount || std::abs(v.target_lane - v.lane) != 1)) {
-      problem(line, "vehicle '" + v.id + "': target_lane must be a lane next to lane " + std::to_string(v.lane));
-    }
-    if (v.role == Role::driving && !(v.consent_probability >= 0.0 && v.consent_probability <= 1.0)) {
-      problem(line, "vehicle '" + v.id + "': consent_probability must lie in [0, 1]");
-    }
-  };
-
-  std::vector<int> lines;  // of each vehicle of the plan: its own line or its traffic block's
+  std::vector<int> lines;                               // of each vehicle of the plan: its own line or its block's
   std::map<std::size_t, std::uint64_t> explicit_seeds;  // placed vehicles with a seed of their own
-  for (int i = 0; i < s.vehicles_size(); ++i) {
-    const auto& in = s.vehicles(i);
-    const int line = line_of(where, s, "vehicles", i);
-    VehicleSetup v;
-    v.id = in.id();
-    v.lane = in.lane();
-    v.position_m = in.position_m();
-    v.speed_mps = in.speed_mps();
-    v.desired_speed_mps = in.has_desired_speed_mps() ? in.desired_speed_mps() : in.speed_mps();
-    if (in.has_merging()) {
-      v.role = Role::merging;
-      v.strategy = in.merging().strategy() == pb::RSS ? StrategyKind::rss : StrategyKind::new_strategy;
-      v.target_lane = in.merging().target_lane();
-      v.responder = responder_of(in.merging().answers().responder());
-      v.consent_probability =
-          in.merging().answers().has_consent_probability() ? in.merging().answers().consent_probability() : 1.0;
-      const double after = in.merging().merge_after_s();
-      if (!(std::isfinite(after) && after >= 0.0 && after <= 86400.0)) {
-        problem(line, "vehicle '" + v.id + "': merge_after_s must lie in [0, 86400]");
-      } else {
-        v.merge_after = from_seconds(after);
-      }
-    } else {
-      v.role = Role::driving;
-      v.responder = responder_of(in.driving().responder());
-      v.consent_probability = in.driving().has_consent_probability() ? in.driving().consent_probability() : 1.0;
-    }
-    if (in.has_fault()) {
-      if (auto bad = detail::fault_of(in.fault(), plan.params, v.fault)) problem(line, "vehicle '" + v.id + "': " + *bad);
-    }
-    check_vehicle(v, line);
-    plan.vehicles.push_back(PlannedVehicle{v, "", 0});
-    lines.push_back(line);
-    if (in.has_seed()) explicit_seeds[plan.vehicles.size() - 1] = in.seed();
-  }
-
-  Rng traffic_rng(plan.seed);
-  for (int i = 0; i < s.traffic_size(); ++i) {
-    const auto& in = s.traffic(i);
-    const int line = line_of(where, s, "traffic", i);
-    sim::TrafficSpec spec;
-    spec.lane = in.lane();
-    spec.flow_veh_h = overrides.flow_veh_h.value_or(in.flow_veh_h());
-    spec.sigma = in.has_sigma() ? in.sigma() : 0.8;
-    spec.speed_mps = in.speed_mps();
-    spec.from_m = in.from_m();
-    spec.to_m = in.to_m();
-    spec.responder = responder_of(in.driving().responder());
-    spec.consent_probability = in.driving().has_consent_probability() ? in.driving().consent_probability() : 1.0;
-    const std::string prefix = in.id_prefix().empty() ? "t" : in.id_prefix();
-    spec.id_prefix = prefix.c_str();
-    if (!(std::isfinite(spec.flow_veh_h) && spec.flow_veh_h >= 10.0 && spec.flow_veh_h <= 5000.0)) {
-      problem(line, "traffic flow_veh_h must lie in [10, 5000]");
-      continue;
-    }
-    if (!(std::isfinite(spec.sigma) && spec.sigma > 0.0 && spec.sigma < 3.0)) {
-      problem(line, "traffic sigma must lie in (0, 3)");
-      continue;
-    }
-    // Checked before generating: with an infinite speed the first position is infinite and the headways never
-    // move it, so generate_traffic would never end.
-    if (!speed_in_range(spec.speed_mps, p)) {
-      problem(line, "traffic speed_mps must lie in [0, v_max]");
-      continue;
-    }
-    // Within the seam's range, where a spacing of a few metres is far above the doubles' resolution: further out,
-    // x -= spacing may leave x unchanged and generate_traffic would never end.
-    if (!(std::abs(spec.from_m) <= kMaxAbsPosition && std::abs(spec.to_m) <= kMaxAbsPosition &&
-          spec.from_m < spec.to_m && spec.to_m - spec.from_m <= 1.0e5)) {
-      problem(line, "traffic needs from_m < to_m within +-1e7 m, at most 100 km apart");
-      continue;
-    }
-    Rng block = traffic_rng.split();
-    auto generated = sim::generate_traffic(spec, p, block);
-    if (in.max_vehicles() > 0 && generated.size() > in.max_vehicles()) generated.resize(in.max_vehicles());
-    for (auto& v : generated) {
-      check_vehicle(v, line);
-      plan.vehicles.push_back(PlannedVehicle{std::move(v), "", 0});
-      lines.push_back(line);
-    }
-  }
+  read_vehicles(r, overrides, plan, lines, explicit_seeds);
   if (overrides.vehicles && plan.vehicles.size() > *overrides.vehicles) plan.vehicles.resize(*overrides.vehicles);
-  if (plan.vehicles.empty()) problem(0, "the scenario has no vehicles");
+  if (plan.vehicles.empty()) r.problem(0, "the scenario has no vehicles");
   check_overlaps(plan, lines, file, problems);
   for (int i = 0; i < s.channel_faults_size(); ++i) {
     if (auto bad = detail::channel_fault_of(s.channel_faults(i), plan.channel_faults)) {
-      problem(line_of(where, s, "channel_faults", i), *bad);
+      r.problem(r.line("channel_faults", i), *bad);
     }
   }
   plan.expect = detail::expectations_of(s.expect());
   for (const auto& id : detail::unknown_ids(plan.expect, plan)) {
-    problem(line_of(where, s, "expect"), "expect names vehicle '" + id + "', which the scenario does not have");
+    r.problem(r.line("expect"), "expect names vehicle '" + id + "', which the scenario does not have");
   }
   if (!problems.empty()) return problems;
 
@@ -379,7 +430,8 @@ PlanOrProblems load(const std::string& path, const Overrides& overrides) {
 }
 
 const std::string& default_scenario_text() {
-  static const std::string text = R"(# The paper's Fig 2 situation: V_ego in L1 merges into log-normal traffic in L2 (1200 veh/h).
+  static const std::string text =
+      R"(# The paper's Fig 2 situation: V_ego in L1 merges into log-normal traffic in L2 (1200 veh/h).
 schema_version: 1
 name: "fig2-default"
 seed: 1

@@ -2,6 +2,7 @@ row_add_test(test_lockstep test_lockstep.cpp LIBS row::fleet)
 row_add_test(test_clock_master test_clock_master.cpp LIBS row::fleet)
 row_add_test(test_inproc_run test_inproc_run.cpp LIBS row::fleet)
 row_add_test(test_step_observer test_step_observer.cpp LIBS row::fleet)
+row_add_test(test_lockstep_supervisor test_lockstep_supervisor.cpp LIBS row::fleet)
 row_add_test(test_run_judge test_run_judge.cpp LIBS row::fleet)
 row_add_test(test_foreign_run test_foreign_run.cpp LIBS row::fleet)
 

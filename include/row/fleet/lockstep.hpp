@@ -40,6 +40,8 @@ class StepInbox {
   bool add(const Message& m);
   /// @return how many messages of step k are held.
   std::size_t count(Step k) const noexcept;
+  /// @return the senders of the messages of step k that are held, each once, in id order.
+  std::set<VehicleId> senders(Step k) const;
   /// Removes and returns the messages of step k, in canonical order (canonical_less), and everything older.
   std::vector<Message> take(Step k);
 

@@ -9,22 +9,22 @@
 #include <string>
 #include <vector>
 
-#include "row/vehicle/vehicle.hpp"
 #include "row/fleet/lockstep.hpp"
-#include "row/scenario/scenario.hpp"
 #include "row/protocol/channel_faults.hpp"
+#include "row/scenario/scenario.hpp"
 #include "row/transport/transport.hpp"
+#include "row/vehicle/vehicle.hpp"
 
 namespace row::fleet {
 
 /// How a vehicle process ended; its exit code.
 enum class VehicleExit : int {
-  ok = 0,                   ///< ran to the end (a merging vehicle: and reached its target lane)
-  setup_error = 2,          ///< bad arguments, scenario, or the transport could not be opened
-  clock_lost = 3,           ///< no tick, or not all of a step's samples, within the wait bound
-  interrupted = 4,          ///< SIGINT / SIGTERM
-  merge_not_completed = 10, ///< a merging vehicle that ran to the end without reaching its target lane
-  merge_aborted = 11,       ///< a merging vehicle that gave up
+  ok = 0,                    ///< ran to the end (a merging vehicle: and reached its target lane)
+  setup_error = 2,           ///< bad arguments, scenario, or the transport could not be opened
+  clock_lost = 3,            ///< no tick, or not all of a step's samples, within the wait bound
+  interrupted = 4,           ///< SIGINT / SIGTERM
+  merge_not_completed = 10,  ///< a merging vehicle that ran to the end without reaching its target lane
+  merge_aborted = 11,        ///< a merging vehicle that gave up
 };
 const char* to_string(VehicleExit e) noexcept;
 
@@ -71,7 +71,15 @@ class LockstepVehicle {
   /// decides anything. Each wait is bounded by the wait bound.
   /// @return ok (joined: call run_realtime with a clock whose 0 is now), clock_lost (why says which wait ran out)
   ///         or interrupted.
-  VehicleExit join_realtime(const std::atomic<bool>& stop, std::string& why);
+  VehicleExit join_realtime(const std::atomic<bool>& stop, std::string& why) {
+    return join_realtime(stop, why, options_.wait_bound);
+  }
+  /// The same, with `bound` in place of the wait bound until this vehicle is ready: clock_lost when it has not heard
+  /// every vehicle within `bound` (ready() is false then, and a runner may start over with a new participant, as
+  /// row vehicle does); once ready, it waits for tick 0 up to the wait bound.
+  VehicleExit join_realtime(const std::atomic<bool>& stop, std::string& why, std::chrono::milliseconds bound);
+  /// Whether the join reported ready (StepReport step 0).
+  bool ready() const noexcept { return ready_; }
 
   const Vehicle& vehicle() const noexcept { return vehicle_; }
 
@@ -82,6 +90,8 @@ class LockstepVehicle {
   /// The fault agent crashed or froze the vehicle: carry it out. @return the exit for a freeze.
   VehicleExit stop_living(const std::atomic<bool>& stop, std::string& why);
   VehicleExit outcome() const;
+  /// "heard 2 of 3 vehicles (not l1)": the initial states held while joining.
+  std::string join_missing() const;
   void publish(const Message& m, Time now);
 
   const scenario::Plan& plan_;
@@ -95,6 +105,7 @@ class LockstepVehicle {
   std::optional<ClockTick> latest_tick_;
   std::uint32_t written_ = 0;  // samples written in the current step
   bool joined_ = false;        // join_realtime completed: every peer holds the initial state
+  bool ready_ = false;         // join_realtime reported ready
   std::vector<transport::Incoming> scratch_;
   std::optional<FaultyChannel> channel_;  // the scenario's channel faults, at this vehicle's seam
   std::set<VehicleId> scenario_ids_;  // lockstep counts only their samples (a foreign one would complete a step early)
