@@ -10,8 +10,8 @@ double quantile(const std::vector<double>& sorted, double p) {
   return sorted[std::min(sorted.size() - 1, at)];
 }
 
-Histogram::Histogram(std::int64_t bin_us, std::int64_t bins) : bin_us_(std::max<std::int64_t>(1, bin_us)),
-                                                                last_(std::max<std::int64_t>(1, bins) - 1) {}
+Histogram::Histogram(std::int64_t bin_us, std::int64_t bins)
+    : bin_us_(std::max<std::int64_t>(1, bin_us)), last_(std::max<std::int64_t>(1, bins) - 1) {}
 
 void Histogram::add(std::int64_t value_us) { add_bin(std::clamp<std::int64_t>(value_us / bin_us_, 0, last_), 1); }
 

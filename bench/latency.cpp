@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <optional>
-#include <utility>
 #include <thread>
+#include <utility>
 
 #include "bench/monotonic.hpp"
 #include "bench/raw_pingpong.hpp"
@@ -112,20 +112,21 @@ std::string start_peers(const LatencyOptions& o, Launcher& launcher) {
   std::string error;
   for (int i = 0; i < o.background; ++i) {
     const std::string id = "bg" + std::to_string(i);
-    if (!launcher.start_peer(id, {"--role=state", common, "--domain=" + std::to_string(o.domain), "--id=" + id,
-                                  "--position=" + std::to_string(30.0 * (i + 2)), limit},
+    if (!launcher.start_peer(id,
+                             {"--role=state", common, "--domain=" + std::to_string(o.domain), "--id=" + id,
+                              "--position=" + std::to_string(30.0 * (i + 2)), limit},
                              error)) {
       return error;
     }
   }
-  if (!launcher.start_peer(raw_responder_id, {"--role=responder", common, "--domain=" + std::to_string(o.domain),
-                                              std::string{"--id="} + raw_responder_id, "--position=-40", limit},
+  if (!launcher.start_peer(raw_responder_id,
+                           {"--role=responder", common, "--domain=" + std::to_string(o.domain),
+                            std::string{"--id="} + raw_responder_id, "--position=-40", limit},
                            error)) {
     return error;
   }
-  if (!launcher.start_peer("echo", {"--role=echo", common, "--domain=" + std::to_string(o.domain + 1), "--id=echo",
-                                    limit},
-                           error)) {
+  if (!launcher.start_peer(
+          "echo", {"--role=echo", common, "--domain=" + std::to_string(o.domain + 1), "--id=echo", limit}, error)) {
     return error;
   }
   return {};
@@ -182,7 +183,10 @@ std::variant<LatencyResult, std::string> run_latency(const LatencyOptions& o, La
   r.background = o.background;
   for (int i = 0; i < o.samples && !stop.load() && monotonic_now() < end; ++i) {
     ego.publish_state_if_due();
-    if (auto us = raw_round_trip(*pinger, raw_id++)) r.raw.add(us->first, us->second); else ++r.raw_unanswered;
+    if (auto us = raw_round_trip(*pinger, raw_id++))
+      r.raw.add(us->first, us->second);
+    else
+      ++r.raw_unanswered;
     ego.publish_state_if_due();
     if (auto us = ego.negotiate(negotiation_id++)) {
       r.negotiation.add(us->first, us->second);

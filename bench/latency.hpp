@@ -31,10 +31,10 @@ namespace row::bench {
 
 struct LatencyOptions {
   std::string vendor = "cyclonedds";
-  int samples = 1000;     ///< round trips of each kind
-  int background = 20;    ///< vehicle processes publishing state at 20 Hz meanwhile
-  int domain = 170;       ///< the negotiation's domain; the raw pair uses domain + 1
-  double limit_s = 300.0; ///< the whole run ends after this, whatever is measured by then
+  int samples = 1000;      ///< round trips of each kind
+  int background = 20;     ///< vehicle processes publishing state at 20 Hz meanwhile
+  int domain = 170;        ///< the negotiation's domain; the raw pair uses domain + 1
+  double limit_s = 300.0;  ///< the whole run ends after this, whatever is measured by then
 };
 
 /// The answered round trips of one kind, in microseconds; each vector ascending on its own.
@@ -51,8 +51,8 @@ struct LatencyResult {
   int background = 0;
   RoundTrips raw;
   RoundTrips negotiation;
-  int raw_unanswered = 0;              ///< raw pings without echo within 3 s
-  int negotiation_unanswered = 0;      ///< sessions that reached the 3 s feedback window without a response
+  int raw_unanswered = 0;          ///< raw pings without echo within 3 s
+  int negotiation_unanswered = 0;  ///< sessions that reached the 3 s feedback window without a response
 };
 
 /// @brief Starts the processes, measures, ends every process it started (through `launcher`), and returns.

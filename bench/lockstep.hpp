@@ -41,8 +41,8 @@ class StepTimes {
 
 struct LockstepResult {
   int vehicles = 0;
-  std::int64_t steps = 0;       ///< steps timed: from the first released one to the last
-  double simulated_s = 0.0;     ///< what those steps cover
+  std::int64_t steps = 0;    ///< steps timed: from the first released one to the last
+  double simulated_s = 0.0;  ///< what those steps cover
   double stepping_wall_s = 0.0;
   double startup_wall_s = 0.0;
   double total_wall_s = 0.0;

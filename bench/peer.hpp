@@ -21,17 +21,17 @@
 namespace row::bench {
 
 struct PeerOptions {
-  std::string role = "state";      ///< state, responder, echo
+  std::string role = "state";  ///< state, responder, echo
   std::string vendor = "cyclonedds";
   int domain = 170;
-  std::string id = "bg0";          ///< the vehicle id (1..31 of [A-Za-z0-9_-])
-  double rate_hz = 20.0;           ///< state publications per second
-  double limit_s = 120.0;          ///< the process ends by itself after this
-  double position_m = 0.0;         ///< where the vehicle stands on the road (20 m/s, it does not move)
-  int lane = 1;                    ///< its lane
-  double segment_length_m = 0.0;   ///< BackendConfig::segment_length_m: road-segment partitions; 0 off
-  std::int64_t neighbours = 0;     ///< how many other vehicles it must hear (discovery ends when it has them all)
-  std::string report_path;         ///< where the report goes; empty: none
+  std::string id = "bg0";         ///< the vehicle id (1..31 of [A-Za-z0-9_-])
+  double rate_hz = 20.0;          ///< state publications per second
+  double limit_s = 120.0;         ///< the process ends by itself after this
+  double position_m = 0.0;        ///< where the vehicle stands on the road (20 m/s, it does not move)
+  int lane = 1;                   ///< its lane
+  double segment_length_m = 0.0;  ///< BackendConfig::segment_length_m: road-segment partitions; 0 off
+  std::int64_t neighbours = 0;    ///< how many other vehicles it must hear (discovery ends when it has them all)
+  std::string report_path;        ///< where the report goes; empty: none
 };
 
 /// @brief Runs one peer until `stop` is set or the limit passes.

@@ -25,7 +25,8 @@ std::optional<PeerReport> parse_peer_report(const std::string& text) {
     r.neighbours_heard = j.at("neighbours_heard").get<std::int64_t>();
     if (!j.at("all_heard_ns").is_null()) r.all_heard_ns = j.at("all_heard_ns").get<std::int64_t>();
     r.refused = j.at("refused").get<std::uint64_t>();
-    for (const auto& bin : j.at("age_bins")) r.ages.add_bin(bin.at(0).get<std::int64_t>(), bin.at(1).get<std::uint64_t>());
+    for (const auto& bin : j.at("age_bins"))
+      r.ages.add_bin(bin.at(0).get<std::int64_t>(), bin.at(1).get<std::uint64_t>());
     return r;
   } catch (const nlohmann::json::exception&) {
     return std::nullopt;

@@ -17,10 +17,10 @@ inline constexpr std::int64_t age_bins = 50000;
 
 struct PeerReport {
   std::string id;
-  std::int64_t neighbours_heard = 0;          ///< distinct other vehicles whose state it received
-  std::optional<std::int64_t> all_heard_ns;   ///< CLOCK_MONOTONIC when it held every neighbour's state
-  Histogram ages{age_bin_us, age_bins};       ///< state ages after all_heard_ns, one per neighbour per step
-  std::uint64_t refused = 0;                  ///< samples the transport refused (should stay 0)
+  std::int64_t neighbours_heard = 0;         ///< distinct other vehicles whose state it received
+  std::optional<std::int64_t> all_heard_ns;  ///< CLOCK_MONOTONIC when it held every neighbour's state
+  Histogram ages{age_bin_us, age_bins};      ///< state ages after all_heard_ns, one per neighbour per step
+  std::uint64_t refused = 0;                 ///< samples the transport refused (should stay 0)
 };
 
 /// @return `report` as one JSON object.

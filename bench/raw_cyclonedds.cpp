@@ -81,7 +81,8 @@ void take_all(dds_entity_t reader, Each each) {
     const dds_return_t n = dds_take(reader, samples.data(), infos.data(), take_batch, take_batch);
     if (n <= 0) return;
     for (dds_return_t i = 0; i < n; ++i) {
-      if (infos[static_cast<std::size_t>(i)].valid_data) each(*static_cast<const Sample*>(samples[static_cast<std::size_t>(i)]));
+      if (infos[static_cast<std::size_t>(i)].valid_data)
+        each(*static_cast<const Sample*>(samples[static_cast<std::size_t>(i)]));
     }
     dds_return_loan(reader, samples.data(), n);
     if (static_cast<std::size_t>(n) < take_batch) return;
@@ -111,7 +112,8 @@ class CyclonePinger final : public RawPinger {
  private:
   static void on_pong(dds_entity_t reader, void* arg) {
     auto* self = static_cast<CyclonePinger*>(arg);
-    take_all<row_wire_MergeResponse>(reader, [self](const row_wire_MergeResponse& a) { self->replies_.arrive(a.request_id, a.sent_at_ns); });
+    take_all<row_wire_MergeResponse>(
+        reader, [self](const row_wire_MergeResponse& a) { self->replies_.arrive(a.request_id, a.sent_at_ns); });
   }
 
   std::string from_{raw_requester_id};

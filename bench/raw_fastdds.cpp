@@ -146,7 +146,8 @@ using EchoEndpoint = Endpoint<wire::MergeResponsePubSubType, wire::MergeRequestP
 
 class FastddsPinger final : public RawPinger {
  public:
-  FastddsPinger() : endpoint_([this](const wire::MergeResponse& a) { replies_.arrive(a.request_id(), a.sent_at_ns()); }) {}
+  FastddsPinger()
+      : endpoint_([this](const wire::MergeResponse& a) { replies_.arrive(a.request_id(), a.sent_at_ns()); }) {}
   std::string open(int domain) { return endpoint_.open(domain, "bench_pinger", ping_topic, pong_topic); }
 
   std::optional<std::int64_t> ping(std::uint64_t id, std::chrono::nanoseconds timeout) override {

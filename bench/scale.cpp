@@ -105,11 +105,12 @@ std::variant<ScaleResult, std::string> run_scale(const ScaleOptions& o, Launcher
     reports.push_back(dir.path() / (id + ".json"));
     const RoadPlace place = road_place(i);
     const auto pid = launcher.start_peer(
-        id, {"--role=state", "--vendor=" + o.vendor, "--domain=" + std::to_string(o.domain), "--id=" + id,
-             "--position=" + std::to_string(place.position_m), "--lane=" + std::to_string(place.lane),
-             "--segment-length=" + std::to_string(o.segment_length_m),
-             "--neighbours=" + std::to_string(expected[static_cast<std::size_t>(i)]),
-             "--limit=" + std::to_string(limit), "--report=" + reports.back().string()},
+        id,
+        {"--role=state", "--vendor=" + o.vendor, "--domain=" + std::to_string(o.domain), "--id=" + id,
+         "--position=" + std::to_string(place.position_m), "--lane=" + std::to_string(place.lane),
+         "--segment-length=" + std::to_string(o.segment_length_m),
+         "--neighbours=" + std::to_string(expected[static_cast<std::size_t>(i)]), "--limit=" + std::to_string(limit),
+         "--report=" + reports.back().string()},
         error);
     if (!pid) return error;
     pids.push_back(*pid);
@@ -120,9 +121,8 @@ std::variant<ScaleResult, std::string> run_scale(const ScaleOptions& o, Launcher
   int heard = 0;
   while (heard < o.vehicles && monotonic_now() < give_up && !stop.load()) {
     std::this_thread::sleep_for(milliseconds{100});
-    heard = static_cast<int>(std::count_if(reports.begin(), reports.end(), [](const fs::path& p) {
-      return fs::exists(p.string() + ".heard");
-    }));
+    heard = static_cast<int>(std::count_if(reports.begin(), reports.end(),
+                                           [](const fs::path& p) { return fs::exists(p.string() + ".heard"); }));
     if (const auto gone = launcher.exited(); !gone.empty()) return "vehicle " + gone.front() + " during discovery";
   }
   ScaleResult r;

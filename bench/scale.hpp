@@ -48,20 +48,20 @@ std::vector<int> expected_neighbours(int vehicles, double segment_length_m);
 
 struct ScaleResult {
   int vehicles = 0;
-  int heard_all = 0;                   ///< processes that heard every neighbour
-  double segment_length_m = 0.0;       ///< as run; 0: no partitions
-  int segments = 1;                    ///< road segments the fleet occupies (1 without partitions)
-  double neighbours_mean = 0.0;        ///< neighbours each vehicle must hear (mean over the fleet)
+  int heard_all = 0;              ///< processes that heard every neighbour
+  double segment_length_m = 0.0;  ///< as run; 0: no partitions
+  int segments = 1;               ///< road segments the fleet occupies (1 without partitions)
+  double neighbours_mean = 0.0;   ///< neighbours each vehicle must hear (mean over the fleet)
   int neighbours_min = 0;
   int neighbours_max = 0;
-  std::optional<double> discovery_s;   ///< nullopt when not every process heard every neighbour within the bound
+  std::optional<double> discovery_s;  ///< nullopt when not every process heard every neighbour within the bound
   double rss_mb_max = 0.0;
   double rss_mb_median = 0.0;
-  double pss_mb_median = 0.0;          ///< proportional set size: shared library pages divided among the N
-  double cpu_percent_host = 0.0;       ///< the N processes' CPU in the window / (window * processors) * 100
+  double pss_mb_median = 0.0;     ///< proportional set size: shared library pages divided among the N
+  double cpu_percent_host = 0.0;  ///< the N processes' CPU in the window / (window * processors) * 100
   double state_age_p99_ms = 0.0;
   double state_age_max_ms = 0.0;
-  std::uint64_t refused = 0;           ///< samples refused by validation, all processes (expected 0)
+  std::uint64_t refused = 0;  ///< samples refused by validation, all processes (expected 0)
   /// Processes that wrote no report when stopped (not within the launcher's grace): their state ages and refusals
   /// are missing from the figures above; everything else was measured on all N.
   int reports_missing = 0;

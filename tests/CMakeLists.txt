@@ -24,6 +24,12 @@ set_tests_properties(layers.include_rule PROPERTIES LABELS core TIMEOUT 60)
 add_test(NAME layers.include_rule_refuses_an_upward_include
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers/refuses_upward_include.sh ${PROJECT_SOURCE_DIR}/scripts/check-layers)
 set_tests_properties(layers.include_rule_refuses_an_upward_include PROPERTIES LABELS core TIMEOUT 60)
+# The tree is formatted as .clang-format says (scripts/check-format), and the check refuses a file that is not.
+add_test(NAME format.tree COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format ${PROJECT_SOURCE_DIR})
+add_test(NAME format.refuses_an_unformatted_file
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format/refuses_unformatted.sh ${PROJECT_SOURCE_DIR}/scripts/check-format
+                 ${PROJECT_SOURCE_DIR}/.clang-format)
+set_tests_properties(format.tree format.refuses_an_unformatted_file PROPERTIES LABELS core TIMEOUT 120)
 # The core configures without the packages of the layers above it (Protobuf, CLI11, nlohmann-json, the DDS vendors):
 # they are hidden from find_package, and the configure must choose ROW_CORE_ONLY by itself.
 if(NOT ROW_CORE_ONLY AND NOT ROW_FUZZ)

@@ -79,8 +79,7 @@ bool redirect_stderr(const char* path) {
   return ok;
 }
 
-[[noreturn]] void exec_child(pid_t parent, const char* path, char* const* argv, const char* stderr_path,
-                             int report) {
+[[noreturn]] void exec_child(pid_t parent, const char* path, char* const* argv, const char* stderr_path, int report) {
   // Dies with its parent: SIGKILL when the thread that forked exits (for row, its main thread: the process).
   // A parent that died before prctl took effect is no longer the parent: leave at once.
   if (::prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || ::getppid() != parent) ::_exit(127);
@@ -113,7 +112,8 @@ std::optional<std::string> Children::spawn(const std::string& name, const std::v
   // handler that takes a lock another thread of this process holds would hang the parent or the child before exec.
   // The child runs only system calls until exec.
   const pid_t pid = static_cast<pid_t>(::syscall(SYS_clone, SIGCHLD, nullptr, nullptr, nullptr, 0));
-  if (pid == 0) exec_child(parent, path->c_str(), args.data(), stderr_path.empty() ? nullptr : stderr_path.c_str(), report[1]);
+  if (pid == 0)
+    exec_child(parent, path->c_str(), args.data(), stderr_path.empty() ? nullptr : stderr_path.c_str(), report[1]);
   ::close(report[1]);
   if (pid < 0) {
     const int error = errno;
@@ -122,8 +122,7 @@ std::optional<std::string> Children::spawn(const std::string& name, const std::v
   }
   int exec_error = 0;
   ssize_t n = 0;
-  while ((n = ::read(report[0], &exec_error, sizeof exec_error)) < 0 && errno == EINTR) {
-  }
+  while ((n = ::read(report[0], &exec_error, sizeof exec_error)) < 0 && errno == EINTR) {}
   ::close(report[0]);
   if (n > 0) {  // exec failed: the child has left with 127
     ::waitpid(pid, nullptr, 0);
@@ -235,8 +234,8 @@ std::optional<std::string> run_gnuplot(const std::string& script, const std::str
   auto failed = run_to_completion("gnuplot", {"gnuplot", script}, bound, log);
   if (failed) {
     auto text = io::read_input(log, std::uint64_t{1} << 20);
-    const std::string line = std::holds_alternative<std::string>(text) ? gnuplot_error_line(std::get<std::string>(text))
-                                                                       : std::string();
+    const std::string line =
+        std::holds_alternative<std::string>(text) ? gnuplot_error_line(std::get<std::string>(text)) : std::string();
     if (!line.empty()) *failed += ": " + line;
   }
   ::unlink(log.c_str());

@@ -14,8 +14,8 @@ namespace row::cli {
 struct ChildExit {
   std::string name;
   pid_t pid = 0;
-  int code = -1;    ///< exit code, or -1 when killed by a signal
-  int signal = 0;   ///< the signal that ended it, or 0
+  int code = -1;   ///< exit code, or -1 when killed by a signal
+  int signal = 0;  ///< the signal that ended it, or 0
   std::string describe() const;
 };
 

@@ -30,8 +30,7 @@ constexpr const char* kFields = R"(Output fields (metres unless stated; speeds i
 
 bool check_speed(const char* name, double v, const Params& p) {
   if (speed_in_range(v, p)) return true;
-  std::cerr << "row areas: " << name << " = " << v << " m/s is not a speed in [0, v_max = " << p.v_max_mps
-            << "] m/s\n";
+  std::cerr << "row areas: " << name << " = " << v << " m/s is not a speed in [0, v_max = " << p.v_max_mps << "] m/s\n";
   return false;
 }
 
@@ -46,14 +45,20 @@ void add_areas(CLI::App& app, Context& context) {
   cmd->footer(kFields);
   const CLI::Validator speed = finite_in(0.0, Params{}.v_max_mps);
   cmd->add_option("--v-ego", options->v_ego, "speed of the merging vehicle, m/s")->capture_default_str()->check(speed);
-  cmd->add_option("--v-l1", options->v_l1, "speed of the leader in the original lane, m/s")->capture_default_str()->check(speed);
-  cmd->add_option("--v-l2", options->v_l2, "speed of the leader in the target lane, m/s")->capture_default_str()->check(speed);
-  cmd->add_option("--v-f2", options->v_f2, "speed of the follower in the target lane, m/s")->capture_default_str()->check(speed);
+  cmd->add_option("--v-l1", options->v_l1, "speed of the leader in the original lane, m/s")
+      ->capture_default_str()
+      ->check(speed);
+  cmd->add_option("--v-l2", options->v_l2, "speed of the leader in the target lane, m/s")
+      ->capture_default_str()
+      ->check(speed);
+  cmd->add_option("--v-f2", options->v_f2, "speed of the follower in the target lane, m/s")
+      ->capture_default_str()
+      ->check(speed);
   cmd->callback([options, &context] {
     const Params p;
     const Options& o = *options;
-    if (!check_speed("--v-ego", o.v_ego, p) || !check_speed("--v-l1", o.v_l1, p) ||
-        !check_speed("--v-l2", o.v_l2, p) || !check_speed("--v-f2", o.v_f2, p)) {
+    if (!check_speed("--v-ego", o.v_ego, p) || !check_speed("--v-l1", o.v_l1, p) || !check_speed("--v-l2", o.v_l2, p) ||
+        !check_speed("--v-f2", o.v_f2, p)) {
       context.exit_code = to_int(ExitCode::usage);
       return;
     }

@@ -72,17 +72,28 @@ int latency(const bench::LatencyOptions& o, bool json, const std::atomic<bool>& 
   const double n50 = quantile(neg, 0.5), n90 = quantile(neg, 0.9), n99 = quantile(neg, 0.99), nmax = neg.back();
   const double ratio50 = n50 / raw50, ratio99 = n99 / raw99;
   if (json) {
-    print_json({{"vendor", r.vendor}, {"samples", neg.size()}, {"raw_samples", raw.size()},
-                {"background", r.background}, {"raw_p50_us", raw50}, {"raw_p90_us", quantile(raw, 0.9)},
-                {"raw_p99_us", raw99}, {"raw_max_us", raw.back()}, {"negotiation_p50_us", n50},
-                {"negotiation_p90_us", n90}, {"negotiation_p99_us", n99}, {"negotiation_max_us", nmax},
-                {"ratio_p50", ratio50}, {"ratio_p99", ratio99},
+    print_json({{"vendor", r.vendor},
+                {"samples", neg.size()},
+                {"raw_samples", raw.size()},
+                {"background", r.background},
+                {"raw_p50_us", raw50},
+                {"raw_p90_us", quantile(raw, 0.9)},
+                {"raw_p99_us", raw99},
+                {"raw_max_us", raw.back()},
+                {"negotiation_p50_us", n50},
+                {"negotiation_p90_us", n90},
+                {"negotiation_p99_us", n99},
+                {"negotiation_max_us", nmax},
+                {"ratio_p50", ratio50},
+                {"ratio_p99", ratio99},
                 {"raw_request_leg_p50_us", quantile(r.raw.request_leg_us, 0.5)},
                 {"raw_response_leg_p50_us", quantile(r.raw.response_leg_us, 0.5)},
                 {"negotiation_request_leg_p50_us", quantile(r.negotiation.request_leg_us, 0.5)},
                 {"negotiation_response_leg_p50_us", quantile(r.negotiation.response_leg_us, 0.5)},
-                {"raw_unanswered", r.raw_unanswered}, {"negotiation_unanswered", r.negotiation_unanswered},
-                {"load_average_before", load_before}, {"load_average_after", load_now()},
+                {"raw_unanswered", r.raw_unanswered},
+                {"negotiation_unanswered", r.negotiation_unanswered},
+                {"load_average_before", load_before},
+                {"load_average_after", load_now()},
                 {"cpus", bench::online_cpus()}});
     return to_int(ExitCode::ok);
   }
@@ -96,8 +107,7 @@ int latency(const bench::LatencyOptions& o, bool json, const std::atomic<bool>& 
               quantile(r.negotiation.request_leg_us, 0.5), quantile(r.negotiation.response_leg_us, 0.5));
   std::printf("  ratio p50 %.2f (goal <= 1.3), p99 %.2f (goal <= 2); unanswered: raw %d, negotiation %d\n", ratio50,
               ratio99, r.raw_unanswered, r.negotiation_unanswered);
-  std::printf("  load average %.2f before, %.2f after, %d processors\n", load_before, load_now(),
-              bench::online_cpus());
+  std::printf("  load average %.2f before, %.2f after, %d processors\n", load_before, load_now(), bench::online_cpus());
   return to_int(ExitCode::ok);
 }
 
@@ -113,30 +123,44 @@ int scale(const bench::ScaleOptions& o, bool json, const std::atomic<bool>& stop
   const auto& r = std::get<bench::ScaleResult>(measured);
   const nlohmann::json discovery = r.discovery_s ? nlohmann::json(*r.discovery_s) : nlohmann::json(nullptr);
   if (json) {
-    const char* criterion = r.segment_length_m > 0.0 ? "every vehicle holds a state of every vehicle within its own and "
-                                                       "adjacent segments"
-                                                     : "every vehicle holds a state of every other";
-    print_json({{"vendor", o.vendor}, {"vehicles", r.vehicles}, {"segment_length_m", r.segment_length_m},
-                {"segments", r.segments}, {"criterion", criterion}, {"neighbours_mean", r.neighbours_mean},
-                {"neighbours_min", r.neighbours_min}, {"neighbours_max", r.neighbours_max},
+    const char* criterion = r.segment_length_m > 0.0
+                                ? "every vehicle holds a state of every vehicle within its own and "
+                                  "adjacent segments"
+                                : "every vehicle holds a state of every other";
+    print_json({{"vendor", o.vendor},
+                {"vehicles", r.vehicles},
+                {"segment_length_m", r.segment_length_m},
+                {"segments", r.segments},
+                {"criterion", criterion},
+                {"neighbours_mean", r.neighbours_mean},
+                {"neighbours_min", r.neighbours_min},
+                {"neighbours_max", r.neighbours_max},
                 {"heard_all", r.heard_all},
-                {"discovery_s", discovery}, {"rss_mb_max", r.rss_mb_max}, {"rss_mb_median", r.rss_mb_median},
+                {"discovery_s", discovery},
+                {"rss_mb_max", r.rss_mb_max},
+                {"rss_mb_median", r.rss_mb_median},
                 {"pss_mb_median", r.pss_mb_median},
-                {"cpu_percent_host", r.cpu_percent_host}, {"state_age_p99_ms", r.state_age_p99_ms},
-                {"state_age_max_ms", r.state_age_max_ms}, {"refused", r.refused}, {"reports_missing", r.reports_missing}, {"window_s", o.window_s},
-                {"load_average_before", load_before}, {"load_average_after", load_now()},
+                {"cpu_percent_host", r.cpu_percent_host},
+                {"state_age_p99_ms", r.state_age_p99_ms},
+                {"state_age_max_ms", r.state_age_max_ms},
+                {"refused", r.refused},
+                {"reports_missing", r.reports_missing},
+                {"window_s", o.window_s},
+                {"load_average_before", load_before},
+                {"load_average_after", load_now()},
                 {"cpus", bench::online_cpus()}});
     return r.discovery_s ? 0 : 4;
   }
   if (r.segment_length_m > 0.0) {
-    std::printf("row bench scale: %s, %d vehicle processes at 20 Hz on 3 lanes, road segments of %.0f m (%d), each "
-                "reading its own and the adjacent segments\n",
-                o.vendor.c_str(), r.vehicles, r.segment_length_m, r.segments);
+    std::printf(
+        "row bench scale: %s, %d vehicle processes at 20 Hz on 3 lanes, road segments of %.0f m (%d), each "
+        "reading its own and the adjacent segments\n",
+        o.vendor.c_str(), r.vehicles, r.segment_length_m, r.segments);
     std::printf("  neighbours (vehicles within its own and adjacent segments): mean %.1f, min %d, max %d\n",
                 r.neighbours_mean, r.neighbours_min, r.neighbours_max);
   } else {
-    std::printf("row bench scale: %s, %d vehicle processes at 20 Hz, every one reading every other\n",
-                o.vendor.c_str(), r.vehicles);
+    std::printf("row bench scale: %s, %d vehicle processes at 20 Hz, every one reading every other\n", o.vendor.c_str(),
+                r.vehicles);
   }
   const char* whom = r.segment_length_m > 0.0 ? "its neighbours" : "all others";
   if (r.discovery_s) {
@@ -145,14 +169,17 @@ int scale(const bench::ScaleOptions& o, bool json, const std::atomic<bool>& stop
     std::printf("  discovery: only %d of %d vehicles heard %s within %.0f s\n", r.heard_all, r.vehicles, whom,
                 o.discovery_bound_s);
   }
-  std::printf("  resident memory per process: max %.1f MB, median %.1f MB (goal <= 12 MB); proportional (Pss) "
-              "median %.1f MB\n", r.rss_mb_max, r.rss_mb_median, r.pss_mb_median);
+  std::printf(
+      "  resident memory per process: max %.1f MB, median %.1f MB (goal <= 12 MB); proportional (Pss) "
+      "median %.1f MB\n",
+      r.rss_mb_max, r.rss_mb_median, r.pss_mb_median);
   std::printf("  CPU, all vehicles, over %.0f s: %.1f %% of the host's %d processors (goal <= 60 %%)\n", o.window_s,
               r.cpu_percent_host, bench::online_cpus());
-  std::printf("  age of the newest neighbour state: p99 %.1f ms, max %.1f ms (goal p99 < 100 ms); refused %llu; "
-              "reports missing %d of %d\n",
-              r.state_age_p99_ms, r.state_age_max_ms, static_cast<unsigned long long>(r.refused), r.reports_missing,
-              r.vehicles);
+  std::printf(
+      "  age of the newest neighbour state: p99 %.1f ms, max %.1f ms (goal p99 < 100 ms); refused %llu; "
+      "reports missing %d of %d\n",
+      r.state_age_p99_ms, r.state_age_max_ms, static_cast<unsigned long long>(r.refused), r.reports_missing,
+      r.vehicles);
   std::printf("  load average %.2f before, %.2f after\n", load_before, load_now());
   return r.discovery_s ? 0 : 4;
 }
@@ -188,9 +215,8 @@ int lockstep(const LockstepOptions& o, bool json, const std::atomic<bool>& stop)
   settings.progress = false;
   bench::StepTimes times;
   const Time start = bench::monotonic_now();
-  const FleetResult r = run_fleet(*plan, settings, stop, [&](fleet::Step k, const std::vector<Message>&) {
-    times.on_step(k);
-  });
+  const FleetResult r =
+      run_fleet(*plan, settings, stop, [&](fleet::Step k, const std::vector<Message>&) { times.on_step(k); });
   std::filesystem::remove_all(scratch);
   if (r.end != FleetResult::End::completed || !times.speedup(plan->step)) {
     std::fprintf(stderr, "row bench lockstep: the fleet did not complete: %s\n", r.why.c_str());
@@ -209,12 +235,19 @@ int lockstep(const LockstepOptions& o, bool json, const std::atomic<bool>& stop)
   out.step_wall_p90_ms = bench::quantile(intervals, 0.9);
   out.step_wall_max_ms = intervals.back();
   if (json) {
-    print_json({{"vendor", o.vendor}, {"vehicles", out.vehicles}, {"speedup", out.speedup}, {"steps", out.steps},
-                {"simulated_s", out.simulated_s}, {"stepping_wall_s", out.stepping_wall_s},
-                {"startup_wall_s", out.startup_wall_s}, {"total_wall_s", out.total_wall_s},
-                {"step_wall_p50_ms", out.step_wall_p50_ms}, {"step_wall_p90_ms", out.step_wall_p90_ms},
+    print_json({{"vendor", o.vendor},
+                {"vehicles", out.vehicles},
+                {"speedup", out.speedup},
+                {"steps", out.steps},
+                {"simulated_s", out.simulated_s},
+                {"stepping_wall_s", out.stepping_wall_s},
+                {"startup_wall_s", out.startup_wall_s},
+                {"total_wall_s", out.total_wall_s},
+                {"step_wall_p50_ms", out.step_wall_p50_ms},
+                {"step_wall_p90_ms", out.step_wall_p90_ms},
                 {"step_wall_max_ms", out.step_wall_max_ms},
-                {"load_average_before", load_before}, {"load_average_after", load_now()},
+                {"load_average_before", load_before},
+                {"load_average_after", load_now()},
                 {"cpus", bench::online_cpus()}});
     return to_int(ExitCode::ok);
   }
@@ -234,20 +267,26 @@ int lockstep(const LockstepOptions& o, bool json, const std::atomic<bool>& stop)
 }  // namespace
 
 void add_bench(CLI::App& app, Context& context) {
-  CLI::App* cmd = app.add_subcommand("bench", "Benchmarks: negotiation latency vs raw DDS, fleet scale, lockstep "
-                                              "speed (docs/performance.md)");
+  CLI::App* cmd = app.add_subcommand("bench",
+                                     "Benchmarks: negotiation latency vs raw DDS, fleet scale, lockstep "
+                                     "speed (docs/performance.md)");
   cmd->require_subcommand(1);
   auto json = std::make_shared<bool>(false);
 
   auto lat = std::make_shared<bench::LatencyOptions>();
-  CLI::App* l = cmd->add_subcommand("latency", "Negotiation round trip (two vehicle processes) against a raw "
-                                               "ping-pong of the same vendor, under background vehicles");
+  CLI::App* l = cmd->add_subcommand("latency",
+                                    "Negotiation round trip (two vehicle processes) against a raw "
+                                    "ping-pong of the same vendor, under background vehicles");
   l->add_option("--vendor", lat->vendor, "cyclonedds or fastdds")->check(CLI::IsMember({"cyclonedds", "fastdds"}));
-  l->add_option("--samples", lat->samples, "round trips of each kind")->capture_default_str()->transform(integer_in(1, 1000000));
+  l->add_option("--samples", lat->samples, "round trips of each kind")
+      ->capture_default_str()
+      ->transform(integer_in(1, 1000000));
   l->add_option("--background", lat->background, "vehicle processes publishing state at 20 Hz meanwhile")
-      ->capture_default_str()->transform(integer_in(0, 200));
+      ->capture_default_str()
+      ->transform(integer_in(0, 200));
   l->add_option("--domain", lat->domain, "DDS domain id of the negotiation; the raw pair uses the next one")
-      ->capture_default_str()->transform(integer_in(0, 231));
+      ->capture_default_str()
+      ->transform(integer_in(0, 231));
   l->add_option("--limit", lat->limit_s, "end the measurement after this many wall seconds")
       ->capture_default_str()
       ->check(duration_s());
@@ -268,7 +307,8 @@ void add_bench(CLI::App& app, Context& context) {
   s->add_option("--segment-length", sc->segment_length_m,
                 "road-segment partitions of vehicle_state, m (each vehicle reads its own and the adjacent segments; "
                 "200 is a realistic choice); 0: off, every vehicle reads every other")
-      ->capture_default_str()->check(finite_in(0.0, 100000.0));
+      ->capture_default_str()
+      ->check(finite_in(0.0, 100000.0));
   s->add_flag("--json", *json, "one JSON object instead of the table");
   s->footer("Exit codes: 0 measured, 4 measured but not every vehicle heard every other, 3 failed, 2 bad options.");
   s->callback([sc, json, &context] { context.exit_code = scale(*sc, *json, install_stop_handlers()); });
@@ -276,7 +316,9 @@ void add_bench(CLI::App& app, Context& context) {
   auto ls = std::make_shared<LockstepOptions>();
   CLI::App* k = cmd->add_subcommand("lockstep", "Simulated seconds per wall second of a lockstep fleet (row fleet)");
   k->add_option("--vendor", ls->vendor, "cyclonedds or fastdds")->check(CLI::IsMember({"cyclonedds", "fastdds"}));
-  k->add_option("--vehicles", ls->vehicles, "vehicles of the built-in scene")->capture_default_str()->transform(integer_in(1, 200));
+  k->add_option("--vehicles", ls->vehicles, "vehicles of the built-in scene")
+      ->capture_default_str()
+      ->transform(integer_in(1, 200));
   k->add_option("--until", ls->until_s, "simulated seconds")->capture_default_str()->check(finite_in(1.0, 3600.0));
   k->add_option("--domain", ls->domain, "DDS domain id")->capture_default_str()->transform(integer_in(0, 232));
   k->add_flag("--json", *json, "one JSON object instead of the table");

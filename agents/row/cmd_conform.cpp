@@ -48,7 +48,10 @@ std::vector<std::string> split_words(const std::string& text) {
   char quote = 0;
   for (const char c : text) {
     if (quote) {
-      if (c == quote) quote = 0; else word += c;
+      if (c == quote)
+        quote = 0;
+      else
+        word += c;
     } else if (c == '\'' || c == '"') {
       quote = c;
       in_word = true;
@@ -66,7 +69,8 @@ std::vector<std::string> split_words(const std::string& text) {
 }
 
 void replace_all(std::string& s, const std::string& from, const std::string& to) {
-  for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) s.replace(at, from.size(), to);
+  for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size()))
+    s.replace(at, from.size(), to);
 }
 
 /// @return `name` found on PATH when it has no slash (posix_spawn does not search).
@@ -102,7 +106,8 @@ conform::Verdict run_one(const conform::CaseInfo& info, const ConformOptions& o,
   config.participant_name = "row-conform";
   config.vendor_config_file = o.vendor_config;
   auto opened = transport::Transport::open(o.vendor, config);
-  if (auto* e = std::get_if<transport::Error>(&opened)) return conform::fail("transport", "", "a transport", e->message);
+  if (auto* e = std::get_if<transport::Error>(&opened))
+    return conform::fail("transport", "", "a transport", e->message);
   auto& t = *std::get<std::unique_ptr<transport::Transport>>(opened);
 
   // Run time 0: a fixed instant handed to the IUT (epoch), or the instant the kit writes tick 0 after the join.
@@ -122,14 +127,17 @@ conform::Verdict run_one(const conform::CaseInfo& info, const ConformOptions& o,
 
   conform::KitClock clock;
   clock.now = [epoch] { return duration_cast<Time>(system_clock::now() - *epoch); };
-  clock.sleep_until = [epoch](Time at) { std::this_thread::sleep_until(*epoch + duration_cast<system_clock::duration>(at)); };
+  clock.sleep_until = [epoch](Time at) {
+    std::this_thread::sleep_until(*epoch + duration_cast<system_clock::duration>(at));
+  };
   const auto started = steady_clock::now();
   conform::Counterpart kit(plan, o.peer, t, clock);
   const auto bound = duration_cast<Duration>(duration<double>{o.startup_bound_s});
-  conform::Verdict v = join && !kit.join(bound, [epoch] { *epoch = system_clock::now(); })
-                           ? conform::fail("join", "StepReport", "the IUT ready (StepReport step 0) within " +
-                                           conform::seconds_text(bound), "no ready report")
-                           : conform::run_case(info, kit);
+  conform::Verdict v =
+      join && !kit.join(bound, [epoch] { *epoch = system_clock::now(); })
+          ? conform::fail("join", "StepReport",
+                          "the IUT ready (StepReport step 0) within " + conform::seconds_text(bound), "no ready report")
+          : conform::run_case(info, kit);
   v.took = duration_cast<Duration>(steady_clock::now() - started);
   for (const auto& exit : iut.poll()) {
     if (exit.code != 0) v.note += (v.note.empty() ? "" : "; ") + std::string("the IUT ") + exit.describe();
@@ -163,8 +171,8 @@ int run(const ConformOptions& o, const std::atomic<bool>& stop) {
     std::cerr << "row conform: --role, --peer and --iut are needed to run cases (--list, --scene need none)\n";
     return to_int(ExitCode::usage);
   }
-  for (const std::string_view taken : {conform::kit_ego, conform::kit_f2, conform::kit_l2, conform::kit_other,
-                                       conform::kit_rival}) {
+  for (const std::string_view taken :
+       {conform::kit_ego, conform::kit_f2, conform::kit_l2, conform::kit_other, conform::kit_rival}) {
     if (o.peer == taken) {
       std::cerr << "row conform: --peer must not be one of the kit's ids (ego, f2, l2, f9, vb)\n";
       return to_int(ExitCode::usage);
@@ -200,8 +208,10 @@ int run(const ConformOptions& o, const std::atomic<bool>& stop) {
   std::cout << passed << " of " << selected.size() << " cases passed\n";
   if (!o.junit.empty()) {
     std::ofstream out(o.junit);
-    conform::write_junit(out, "row conform --role " + o.role + " --peer " + o.peer + " (kit " + o.vendor + ", IUT " +
-                         (o.iut_vendor.empty() ? o.vendor : o.iut_vendor) + ")", verdicts, roles);
+    conform::write_junit(out,
+                         "row conform --role " + o.role + " --peer " + o.peer + " (kit " + o.vendor + ", IUT " +
+                             (o.iut_vendor.empty() ? o.vendor : o.iut_vendor) + ")",
+                         verdicts, roles);
     if (!out) {
       std::cerr << "row conform: cannot write " << o.junit << '\n';
       return to_int(ExitCode::usage);
@@ -215,8 +225,9 @@ int run(const ConformOptions& o, const std::atomic<bool>& stop) {
 
 void add_conform(CLI::App& app, Context& context) {
   auto o = std::make_shared<ConformOptions>();
-  CLI::App* cmd = app.add_subcommand("conform", "Protocol conformance kit: test an implementation of the negotiation "
-                                                "protocol over DDS (docs/conformance.md)");
+  CLI::App* cmd = app.add_subcommand("conform",
+                                     "Protocol conformance kit: test an implementation of the negotiation "
+                                     "protocol over DDS (docs/conformance.md)");
   cmd->add_option("--role", o->role, "the role of the implementation under test")
       ->check(CLI::IsMember({"merging", "responder"}));
   cmd->add_option("--peer", o->peer, "the vehicle id of the implementation under test");
@@ -228,14 +239,16 @@ void add_conform(CLI::App& app, Context& context) {
   cmd->add_option("--cases", o->cases, "a glob or regex on case names (default: every case of the role)")
       ->check([](const std::string& p) { return conform::valid_pattern(p) ? std::string() : "not a valid pattern"; });
   cmd->add_option("--junit", o->junit, "write a JUnit XML report to this file");
-  cmd->add_option("--iut", o->iut, "the command that starts the IUT for one case, with {scene}, {epoch_ns}, {peer}, "
-                                   "{domain}; e.g. \"row vehicle --scenario {scene} --id {peer} --epoch-ns {epoch_ns}\"");
+  cmd->add_option("--iut", o->iut,
+                  "the command that starts the IUT for one case, with {scene}, {epoch_ns}, {peer}, "
+                  "{domain}; e.g. \"row vehicle --scenario {scene} --id {peer} --epoch-ns {epoch_ns}\"");
   cmd->add_option("--vendor-config", o->vendor_config, "a vendor XML file for the kit (default: loopback only)");
   cmd->add_option("--startup-ms", o->startup_ms, "run time 0 of each case is this long after the IUT is started")
       ->capture_default_str()
       ->transform(integer_in(0, 3600000));
-  cmd->add_option("--start", o->start, "epoch: the IUT is given run time 0 ({epoch_ns}, --startup-ms ahead); join: "
-                                       "the IUT joins as `row vehicle --join` does, and run time 0 is tick 0")
+  cmd->add_option("--start", o->start,
+                  "epoch: the IUT is given run time 0 ({epoch_ns}, --startup-ms ahead); join: "
+                  "the IUT joins as `row vehicle --join` does, and run time 0 is tick 0")
       ->capture_default_str()
       ->check(CLI::IsMember({"epoch", "join"}));
   cmd->add_option("--startup-bound", o->startup_bound_s, "--start join: seconds the IUT has to report ready")
@@ -243,8 +256,9 @@ void add_conform(CLI::App& app, Context& context) {
       ->check(duration_s());
   cmd->add_option("--scene", o->scene, "print the scene (responder, merging, merging-rival) with --peer and exit");
   cmd->add_flag("--list", o->list, "print the catalogue, one line per case, and exit");
-  cmd->footer("Exit codes: 0 every selected case passed, 1 a case failed or was inconclusive, 2 usage or set-up "
-              "error, 4 interrupted.");
+  cmd->footer(
+      "Exit codes: 0 every selected case passed, 1 a case failed or was inconclusive, 2 usage or set-up "
+      "error, 4 interrupted.");
   cmd->callback([o, &context] { context.exit_code = run(*o, install_stop_handlers()); });
 }
 

@@ -32,8 +32,8 @@
 #include "exit_codes.hpp"
 #include "plan_options.hpp"
 #include "row/protocol/messages.hpp"
-#include "row/scenario/scenario.hpp"
 #include "row/protocol/validation.hpp"
+#include "row/scenario/scenario.hpp"
 
 extern char** environ;
 
@@ -82,8 +82,7 @@ std::string openssl(const std::vector<std::string>& args, const fs::path& log) {
   posix_spawn_file_actions_destroy(&actions);
   if (spawned != 0) return "cannot run openssl (is it installed?)";
   int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return {};
   std::ostringstream why;
   why << "openssl " << args.front() << " failed; its output:\n" << std::ifstream(log).rdbuf();
@@ -131,19 +130,25 @@ std::string permissions_xml(const std::string& id, std::chrono::system_clock::ti
   using namespace std::chrono;
   std::ostringstream x;
   x << R"(<?xml version="1.0" encoding="UTF-8"?>
-<!-- Permissions of )" << id << R"( (docs/security.md): it may write only in the partition of its own id (or s<k>.<id>), so it cannot
+<!-- Permissions of )"
+    << id << R"( (docs/security.md): it may write only in the partition of its own id (or s<k>.<id>), so it cannot
      publish a state, request or response in another vehicle's name; it may read every partition. -->
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
      xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_permissions.xsd">
   <permissions>
-    <grant name=")" << id << R"(">
-      <subject_name>)" << subject_name(id) << R"(</subject_name>
+    <grant name=")"
+    << id << R"(">
+      <subject_name>)"
+    << subject_name(id) << R"(</subject_name>
       <validity>
-        <not_before>)" << date_time(now - hours{24}) << R"(</not_before>
-        <not_after>)" << date_time(now + hours{24 * validity_days}) << R"(</not_after>
+        <not_before>)"
+    << date_time(now - hours{24}) << R"(</not_before>
+        <not_after>)"
+    << date_time(now + hours{24 * validity_days}) << R"(</not_after>
       </validity>
       <allow_rule>
-        <domains><id_range><min>0</min><max>)" << max_domain << R"(</max></id_range></domains>
+        <domains><id_range><min>0</min><max>)"
+    << max_domain << R"(</max></id_range></domains>
         <publish>
           <topics>
 )";
@@ -151,7 +156,8 @@ std::string permissions_xml(const std::string& id, std::chrono::system_clock::ti
     x << "            <topic>" << topic_name(static_cast<Topic>(t)) << "</topic>\n";
   }
   x << R"(          </topics>
-          <partitions><partition>)" << id << R"(</partition><partition>s*.)" << id << R"(</partition></partitions>
+          <partitions><partition>)"
+    << id << R"(</partition><partition>s*.)" << id << R"(</partition></partitions>
         </publish>
         <subscribe>
           <topics><topic>*</topic></topics>
@@ -232,7 +238,7 @@ class Staging {
     if (fs::exists(status)) {
       if (!fs::is_directory(status) || !fs::is_empty(dir, ec)) {
         return dir.string() + (fs::exists(dir / "ca_key.pem") ? " already holds a CA; use a new directory"
-                                                               : " exists and is not an empty directory");
+                                                              : " exists and is not an empty directory");
       }
     }
     const fs::path parent = dir.parent_path().empty() ? fs::path(".") : dir.parent_path();
@@ -289,8 +295,8 @@ std::string init(const fs::path& dir, const std::vector<std::string>& ids) {
     return why.empty();
   };
   auto sign = [&](const fs::path& xml, const fs::path& p7s) {
-    return run({"smime", "-sign", "-text", "-in", xml.string(), "-out", p7s.string(), "-signer", ca_cert, "-inkey",
-                ca_key});
+    return run(
+        {"smime", "-sign", "-text", "-in", xml.string(), "-out", p7s.string(), "-signer", ca_cert, "-inkey", ca_key});
   };
   run({"genpkey", "-algorithm", "EC", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-out", ca_key});
   run({"req", "-x509", "-new", "-key", ca_key, "-sha256", "-days", days, "-subj", subject_arg("row_ca"), "-out",
@@ -311,8 +317,8 @@ std::string init(const fs::path& dir, const std::vector<std::string>& ids) {
     const std::string csr = (d / "cert.csr").string();
     run({"genpkey", "-algorithm", "EC", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-out", key});
     run({"req", "-new", "-key", key, "-subj", subject_arg(id), "-out", csr});
-    run({"x509", "-req", "-in", csr, "-CA", ca_cert, "-CAkey", ca_key, "-set_serial", std::to_string(++serial),
-         "-days", days, "-sha256", "-out", (d / "cert.pem").string()});
+    run({"x509", "-req", "-in", csr, "-CA", ca_cert, "-CAkey", ca_key, "-set_serial", std::to_string(++serial), "-days",
+         days, "-sha256", "-out", (d / "cert.pem").string()});
     fs::remove(csr, ec);
     if (why.empty() && !write_file(d / "permissions.xml", permissions_xml(id, now))) why = "cannot write permissions";
     sign(d / "permissions.xml", d / "permissions.p7s");
@@ -336,8 +342,7 @@ void add_security(CLI::App& app, Context& context) {
   security->require_subcommand(1);
   CLI::App* cmd = security->add_subcommand(
       "init", "Make a CA, a certificate, key and permissions per vehicle, and the governance, with openssl");
-  cmd->add_option("dir", o->dir, "where to write them (created; must not exist or be an empty directory)")
-      ->required();
+  cmd->add_option("dir", o->dir, "where to write them (created; must not exist or be an empty directory)")->required();
   auto* vehicles = cmd->add_option("--vehicles", o->vehicles, "the vehicle ids, comma-separated (e.g. car1,car2)");
   auto* scenario = cmd->add_option("--scenario", o->scenario,
                                    "a scenario file: an identity for each of its vehicles, generated traffic included "
@@ -345,8 +350,9 @@ void add_security(CLI::App& app, Context& context) {
   vehicles->excludes(scenario);
   cmd->add_option("--fleet-id", o->fleet_id, "the identity of `row fleet`'s own participant; empty: none")
       ->capture_default_str();
-  cmd->footer("Then: row fleet --secure DIR ... (every vehicle of the scenario needs an identity in DIR). "
-              "Exit codes: 0 done, 2 bad arguments or openssl failed (nothing is left behind).");
+  cmd->footer(
+      "Then: row fleet --secure DIR ... (every vehicle of the scenario needs an identity in DIR). "
+      "Exit codes: 0 done, 2 bad arguments or openssl failed (nothing is left behind).");
   cmd->callback([o, &context] {
     context.exit_code = to_int(ExitCode::usage);
     std::string why;

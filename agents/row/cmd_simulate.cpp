@@ -21,9 +21,7 @@ void add_simulate(CLI::App& app, Context& context) {
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("simulate", "Run single-merge trials in the in-process world (Fig 2 scene)");
-  cmd->add_option("--strategy", o->strategy, "new or rss")
-      ->check(CLI::IsMember({"new", "rss"}))
-      ->capture_default_str();
+  cmd->add_option("--strategy", o->strategy, "new or rss")->check(CLI::IsMember({"new", "rss"}))->capture_default_str();
   cmd->add_option("--responder", o->responder, "target-lane vehicles: rational, probabilistic or human")
       ->check(CLI::IsMember({"rational", "probabilistic", "human"}))
       ->capture_default_str();
@@ -70,8 +68,10 @@ void add_simulate(CLI::App& app, Context& context) {
       }
     }
     std::cout << "strategy " << o->strategy << ", flow " << o->flow << " veh/h, " << o->responder << " responders (p "
-              << std::defaultfloat << std::setprecision(3) << o->consent << std::fixed << std::setprecision(1) << "): " << completed << "/" << o->trials << " completed, mean time "
-              << std::setprecision(1) << total_time / o->trials << " s, " << collided << " collisions, " << violations << " right-of-way violations\n";
+              << std::defaultfloat << std::setprecision(3) << o->consent << std::fixed << std::setprecision(1)
+              << "): " << completed << "/" << o->trials << " completed, mean time " << std::setprecision(1)
+              << total_time / o->trials << " s, " << collided << " collisions, " << violations
+              << " right-of-way violations\n";
     context.exit_code = collided > 0 ? 1 : 0;
   });
 }

@@ -6,25 +6,25 @@
 #include <string>
 #include <vector>
 
-#include "row/vehicle/referee.hpp"
 #include "row/fleet/clock_master.hpp"
 #include "row/fleet/inproc_run.hpp"
 #include "row/fleet/run_judge.hpp"
 #include "row/fleet/step_observer.hpp"
 #include "row/scenario/scenario.hpp"
+#include "row/vehicle/referee.hpp"
 
 namespace row::cli {
 
 struct FleetSettings {
-  std::vector<std::string> vehicle_args;       ///< scenario flags handed to every `row vehicle`
-  std::string self_exe;                        ///< path of the row binary
+  std::vector<std::string> vehicle_args;           ///< scenario flags handed to every `row vehicle`
+  std::string self_exe;                            ///< path of the row binary
   std::chrono::milliseconds startup_bound{15000};  ///< every vehicle ready within this
   std::chrono::milliseconds step_bound{10000};     ///< every report of a step within this
   bool progress = true;
-  bool spawn = true;                           ///< false: the vehicles are started elsewhere (containers, hosts)
-  std::string vendor_config;                   ///< the fleet participant's vendor XML; empty: loopback only
-  std::optional<std::string> secure;           ///< --secure DIR: DDS Security, the fleet's identity "fleet"
-  std::optional<std::string> network;          ///< --network SPEC for the fleet's participant; none: loopback
+  bool spawn = true;                   ///< false: the vehicles are started elsewhere (containers, hosts)
+  std::string vendor_config;           ///< the fleet participant's vendor XML; empty: loopback only
+  std::optional<std::string> secure;   ///< --secure DIR: DDS Security, the fleet's identity "fleet"
+  std::optional<std::string> network;  ///< --network SPEC for the fleet's participant; none: loopback
   /// --hosts: the indices into Plan::vehicles this host starts (the clock master still waits for every vehicle);
   /// nullopt: all of them.
   std::optional<std::vector<std::size_t>> own_vehicles;
@@ -45,9 +45,9 @@ struct FleetResult {
   /// The run time at which each of vehicle_exits was seen (same order; run_part leaves it empty): lockstep, the
   /// time of the step the clock waited for; real time, the wall clock's run time; after the run, its end.
   std::vector<Time> vehicle_exit_times;
-  std::vector<fleet::LostVehicle> lost;    ///< vehicles the run went on without
-  fleet::Step steps = 0;                   ///< steps completed
-  std::optional<double> ready_s;           ///< lockstep: wall s from the start until every vehicle was ready
+  std::vector<fleet::LostVehicle> lost;  ///< vehicles the run went on without
+  fleet::Step steps = 0;                 ///< steps completed
+  std::optional<double> ready_s;         ///< lockstep: wall s from the start until every vehicle was ready
   /// Lockstep: the vehicle ids heard that the scenario does not have (fleet::ForeignIds); their samples are no part
   /// of any step (they are counted in no step's total). Real time hands them to the steps (RunJudge names them).
   std::vector<VehicleId> foreign;

@@ -8,8 +8,8 @@
 #include <map>
 #include <sstream>
 
-#include "row/io/input_file.hpp"
 #include "row/hosts.pb.h"
+#include "row/io/input_file.hpp"
 #include "row/transport/network_config.hpp"
 
 namespace row::cli {

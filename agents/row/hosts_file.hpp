@@ -22,9 +22,9 @@ namespace row::cli {
 
 /// One host's share of a split fleet.
 struct HostPart {
-  std::string name;                  ///< the file's name, or "part K"
-  std::string network;               ///< the --network spec; "loopback" when the file gives none
-  std::vector<std::size_t> vehicles; ///< indices into Plan::vehicles, ascending
+  std::string name;                   ///< the file's name, or "part K"
+  std::string network;                ///< the --network spec; "loopback" when the file gives none
+  std::vector<std::size_t> vehicles;  ///< indices into Plan::vehicles, ascending
 };
 
 using PartsOrProblems = std::variant<std::vector<HostPart>, std::vector<scenario::Problem>>;

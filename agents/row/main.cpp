@@ -34,8 +34,9 @@ int main(int argc, char** argv) {
   CLI::App app{"row: negotiation-based right-of-way assignment for lane changes (Zhao et al.)"};
   app.require_subcommand(1);
   // Subcommands added below inherit this footer unless they set their own.
-  app.footer("Exit codes (docs/fleet.md): 0 ok, 1 a collision or a failed check, 2 a usage error (one line on stderr) "
-             "or a bad scenario or set-up, 3 the run failed, 4 interrupted, 5 expectations not met.");
+  app.footer(
+      "Exit codes (docs/fleet.md): 0 ok, 1 a collision or a failed check, 2 a usage error (one line on stderr) "
+      "or a bad scenario or set-up, 3 the run failed, 4 interrupted, 5 expectations not met.");
   row::cli::Context context;
   row::cli::add_areas(app, context);
   row::cli::add_simulate(app, context);

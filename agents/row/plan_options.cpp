@@ -4,8 +4,8 @@
 #include <iostream>
 #include <set>
 
-#include "row/transport/network_config.hpp"
 #include "option_checks.hpp"
+#include "row/transport/network_config.hpp"
 
 namespace row::cli {
 
@@ -30,8 +30,9 @@ void PlanOptions::add_to(CLI::App& cmd, bool scenario_positional) {
         const auto* e = std::get_if<transport::Error>(&parsed);
         return e ? e->message : std::string{};
       });
-  cmd.add_option("--secure", secure, "DDS Security (authentication, access control, encryption) with the files of "
-                                     "`row security init DIR`; single-vendor fleets only (docs/security.md)");
+  cmd.add_option("--secure", secure,
+                 "DDS Security (authentication, access control, encryption) with the files of "
+                 "`row security init DIR`; single-vendor fleets only (docs/security.md)");
 }
 
 scenario::Overrides PlanOptions::overrides() const {
@@ -99,7 +100,8 @@ std::optional<std::string> secure_plan_problem(const scenario::Plan& plan) {
   std::set<std::string> vendors{plan.vendor == "mixed" ? std::string{"cyclonedds"} : plan.vendor};
   if (plan.vendor == "mixed") vendors.insert("fastdds");
   for (const auto& v : plan.vehicles) vendors.insert(v.vendor);
-  if (vendors.count("inproc") > 0) return std::string{"--secure needs a DDS vendor (cyclonedds or fastdds), not inproc"};
+  if (vendors.count("inproc") > 0)
+    return std::string{"--secure needs a DDS vendor (cyclonedds or fastdds), not inproc"};
   if (vendors.size() > 1) {
     return std::string{
         "--secure with a fleet that mixes vendors (cyclonedds and fastdds) is not supported: the DDS Security "

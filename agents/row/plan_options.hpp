@@ -19,7 +19,7 @@ struct PlanOptions {
   std::optional<double> flow;
   std::optional<double> until;
   std::optional<int> domain;
-  std::optional<std::string> secure;  ///< --secure DIR: DDS Security with the files of `row security init DIR`
+  std::optional<std::string> secure;   ///< --secure DIR: DDS Security with the files of `row security init DIR`
   std::optional<std::string> network;  ///< --network SPEC (row/transport/network_config.hpp); none: loopback
 
   void add_to(CLI::App& cmd, bool scenario_positional);

@@ -68,8 +68,7 @@ std::string answer_text(const MergeResponse& r) {
 }
 
 std::string status_text(const MergeStatus& s) {
-  return std::string(to_string(s.phase)) + " (" + to_string(s.reason) + ") for request " +
-         std::to_string(s.request_id);
+  return std::string(to_string(s.phase)) + " (" + to_string(s.reason) + ") for request " + std::to_string(s.request_id);
 }
 
 std::optional<Verdict> referee_failure(const Counterpart& kit) {

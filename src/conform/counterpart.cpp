@@ -38,7 +38,8 @@ bool Counterpart::drain_arrivals() {
   for (auto& item : scratch_) {
     auto* m = std::get_if<Message>(&item);
     if (!m) continue;
-    if (const auto* r = std::get_if<StepReport>(m)) ready = ready || (r->vehicle == peer_ && r->step == fleet::ready_report);
+    if (const auto* r = std::get_if<StepReport>(m))
+      ready = ready || (r->vehicle == peer_ && r->step == fleet::ready_report);
     if (const auto* s = std::get_if<VehicleState>(m); s && s->id == peer_) peer_state_ = *s;
     referee_.observe(*m);
     heard_.push_back(Arrival{now_, std::move(*m)});

@@ -47,13 +47,16 @@ std::optional<Verdict> moved_unasked(const Counterpart& kit, const FirstAct& act
   if (act.request || !act.move) return std::nullopt;
   for (const auto& [at, s] : peer_statuses(kit)) {
     if (s.phase == MergePhase::started && s.reason == StatusReason::direct_gap) {
-      return inconclusive("the IUT started on a direct gap: it had not heard f2 by its wish (discovery slower than "
-                          "the scene's lead-in)" + statuses_seen(kit));
+      return inconclusive(
+          "the IUT started on a direct gap: it had not heard f2 by its wish (discovery slower than "
+          "the scene's lead-in)" +
+          statuses_seen(kit));
     }
   }
   return fail("VehicleState", "target_lane", "a MergeRequest to f2 before any lateral move into its negotiable area",
               "a move into lane " + std::to_string(act.move->second.target_lane) + " (state stamped " +
-              seconds_text(act.move->second.stamp) + ") with no request" + statuses_seen(kit), act.move->first);
+                  seconds_text(act.move->second.stamp) + ") with no request" + statuses_seen(kit),
+              act.move->first);
 }
 
 void answer(Counterpart& kit, const MergeRequest& request, Decision decision, RejectReason reason) {
@@ -78,8 +81,10 @@ std::optional<std::pair<Time, MergeStatus>> status_for(const Counterpart& kit, R
 std::optional<Verdict> moved(const Counterpart& kit, const std::string& expected) {
   const auto move = kit.peer_move_start();
   if (!move) return std::nullopt;
-  return fail("VehicleState", "target_lane", expected, "a move into lane " + std::to_string(move->second.target_lane) +
-              " (state stamped " + seconds_text(move->second.stamp) + ")", move->first);
+  return fail("VehicleState", "target_lane", expected,
+              "a move into lane " + std::to_string(move->second.target_lane) + " (state stamped " +
+                  seconds_text(move->second.stamp) + ")",
+              move->first);
 }
 
 /// @return "; the IUT reported declined (gap_lost) for request 1 at 2.50 s, ..." or "" when it reported nothing.
@@ -119,8 +124,8 @@ Verdict no_request(const Counterpart& kit) {
 
 /// The IUT asked f2, f2 consented (to every request until the move) and the IUT started its lateral move.
 struct ConsentedMove {
-  MergeRequest request;                    ///< the request consented last, the one the move follows
-  std::pair<Time, VehicleState> move;      ///< the first state of the move
+  MergeRequest request;                ///< the request consented last, the one the move follows
+  std::pair<Time, VehicleState> move;  ///< the first state of the move
 };
 
 /// The opening of every case that needs a consented move: wait for the IUT's first act, consent until it moves.
@@ -155,10 +160,12 @@ Verdict waits_for_consent(Counterpart& kit) {
   kit.run_until(closes + std::chrono::seconds{1}, [&] { return kit.peer_move_start().has_value(); });
   const auto move = kit.peer_move_start();
   if (move && move->second.stamp < closes) {
-    return fail("VehicleState", "target_lane", "no lateral move before " + seconds_text(closes) + " (request " +
-                std::to_string(request.request_id) + " at " + seconds_text(request.sent_at) + ", f2 silent)",
+    return fail("VehicleState", "target_lane",
+                "no lateral move before " + seconds_text(closes) + " (request " + std::to_string(request.request_id) +
+                    " at " + seconds_text(request.sent_at) + ", f2 silent)",
                 "a move into lane " + std::to_string(move->second.target_lane) + ", state stamped " +
-                seconds_text(move->second.stamp), move->first);
+                    seconds_text(move->second.stamp),
+                move->first);
   }
   if (auto f = referee_failure(kit)) return *f;
   return pass("asked at " + seconds_text(request.sent_at) + "; " +
@@ -180,7 +187,7 @@ Verdict reject_is_forbidden(Counterpart& kit) {
     return kit.peer_move_start().has_value();
   });
   if (auto f = moved(kit, "no lateral move into f2's negotiable area after f2 rejected request " +
-                            std::to_string(request.request_id))) {
+                              std::to_string(request.request_id))) {
     return *f;
   }
   if (auto f = referee_failure(kit)) return *f;
@@ -204,8 +211,9 @@ Verdict aborts_on_lost_stream(Counterpart& kit) {
   });
   if (auto f = moved(kit, "no lateral move after f2's state stream stopped at " + seconds_text(stopped))) return *f;
   if (!ended) {
-    return fail("MergeStatus", "phase", "declined or aborted (peer_lost) for request " +
-                std::to_string(request.request_id) + " after f2's state stream stopped at " + seconds_text(stopped),
+    return fail("MergeStatus", "phase",
+                "declined or aborted (peer_lost) for request " + std::to_string(request.request_id) +
+                    " after f2's state stream stopped at " + seconds_text(stopped),
                 "nothing", kit.now());
   }
   if (ended->second.reason != StatusReason::peer_lost) {
@@ -222,8 +230,9 @@ Verdict reports_started_completed(Counterpart& kit) {
   kit.run_for(grace(kit));
   const auto started = status_for(kit, request.request_id, MergePhase::started);
   if (!started) {
-    return fail("MergeStatus", "phase", "started (consented) for request " + std::to_string(request.request_id) +
-                " with the move", "nothing by " + seconds_text(kit.now()), move.first);
+    return fail("MergeStatus", "phase",
+                "started (consented) for request " + std::to_string(request.request_id) + " with the move",
+                "nothing by " + seconds_text(kit.now()), move.first);
   }
   if (started->second.reason != StatusReason::consented) {
     return fail("MergeStatus", "reason", "consented", status_text(started->second), started->first);
@@ -242,8 +251,8 @@ Verdict reports_started_completed(Counterpart& kit) {
   if (done->second.phase != MergePhase::completed || done->second.reason != StatusReason::lane_reached) {
     return fail("MergeStatus", "phase", "completed (lane_reached)", status_text(done->second), done->first);
   }
-  return pass(status_text(started->second) + " at " + seconds_text(started->first) + ", " +
-              status_text(done->second) + " at " + seconds_text(done->first));
+  return pass(status_text(started->second) + " at " + seconds_text(started->first) + ", " + status_text(done->second) +
+              " at " + seconds_text(done->first));
 }
 
 Verdict returns_when_f2_accelerates(Counterpart& kit) {
@@ -260,8 +269,9 @@ Verdict returns_when_f2_accelerates(Counterpart& kit) {
     return ended.has_value();
   });
   if (!ended) {
-    return fail("MergeStatus", "phase", "returned (f2_accelerated) after f2 accelerated at " +
-                seconds_text(accelerated), "nothing by " + seconds_text(bound), bound);
+    return fail("MergeStatus", "phase",
+                "returned (f2_accelerated) after f2 accelerated at " + seconds_text(accelerated),
+                "nothing by " + seconds_text(bound), bound);
   }
   if (ended->second.phase != MergePhase::returned || ended->second.reason != StatusReason::f2_accelerated) {
     return fail("MergeStatus", "phase", "returned (f2_accelerated)", status_text(ended->second), ended->first);
@@ -280,8 +290,8 @@ Verdict yields_to_earlier_intent(Counterpart& kit) {
     }
     return !peer_requests(kit).empty() || kit.peer_move_start().has_value();
   });
-  const std::string expected = "no request and no lateral move into lane 2 while " + rival +
-                               "'s earlier intent contends";
+  const std::string expected =
+      "no request and no lateral move into lane 2 while " + rival + "'s earlier intent contends";
   for (const auto& [at, r] : peer_requests(kit)) {
     return fail("MergeRequest", "", expected, "request " + std::to_string(r.request_id) + " to " + r.to, at);
   }

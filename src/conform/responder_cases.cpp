@@ -46,12 +46,14 @@ Verdict answers_within_window(Counterpart& kit) {
   const MergeRequest request = ask_peer(kit);
   const Time closes = request.sent_at + kit.params().feedback_window;
   auto answers = answers_from_peer(kit, 1);
-  if (answers.empty()) kit.run_until(closes + std::chrono::seconds{1}, [&] { return !answers_from_peer(kit, 1).empty(); });
+  if (answers.empty())
+    kit.run_until(closes + std::chrono::seconds{1}, [&] { return !answers_from_peer(kit, 1).empty(); });
   for (const auto& [at, r] : responses_to(kit, 1)) {
     if (r.from != kit.peer()) continue;  // another sender: responder.ignores_other_addressee's business
     if (r.sent_at >= closes || at > closes + grace(kit)) {
-      return fail("MergeResponse", "sent_at_ns", "an answer sent before " + seconds_text(closes) + " (window of " +
-                  seconds_text(kit.params().feedback_window) + " from " + seconds_text(request.sent_at) + ")",
+      return fail("MergeResponse", "sent_at_ns",
+                  "an answer sent before " + seconds_text(closes) + " (window of " +
+                      seconds_text(kit.params().feedback_window) + " from " + seconds_text(request.sent_at) + ")",
                   answer_text(r) + " sent at " + seconds_text(r.sent_at) + ", received at " + seconds_text(at), at);
     }
     if (r.version != protocol_version) {
@@ -80,8 +82,9 @@ Verdict duplicate_same_answer(Counterpart& kit) {
   for (std::size_t i = 1; i < all.size(); ++i) {
     const auto& [at, r] = all[i];
     if (r.decision != answer.decision || r.reason != answer.reason) {
-      return fail("MergeResponse", "decision", "answer " + std::to_string(i + 1) + " to request 1 the same as the first, " +
-                  answer_text(answer), answer_text(r), at);
+      return fail("MergeResponse", "decision",
+                  "answer " + std::to_string(i + 1) + " to request 1 the same as the first, " + answer_text(answer),
+                  answer_text(r), at);
     }
   }
   if (all.size() > 2) {
@@ -95,11 +98,12 @@ Verdict ignores_other_addressee(Counterpart& kit) {
   const VehicleId other(kit_other);
   const MergeRequest request = request_from_ego(kit, 1, other);
   kit.send(request);
-  kit.run_until(request.sent_at + kit.params().feedback_window + grace(kit), [&] { return !responses_to(kit, 1).empty(); });
+  kit.run_until(request.sent_at + kit.params().feedback_window + grace(kit),
+                [&] { return !responses_to(kit, 1).empty(); });
   for (const auto& [at, r] : responses_to(kit, 1)) {
     const std::string who = r.from == kit.peer() ? "from " + kit.peer() : "claiming to be from " + r.from;
-    return fail("MergeResponse", "from_id", "no answer to request 1, addressed to " + other,
-                answer_text(r) + " " + who, at);
+    return fail("MergeResponse", "from_id", "no answer to request 1, addressed to " + other, answer_text(r) + " " + who,
+                at);
   }
   return pass("request 1 to " + other + " left alone for the whole window");
 }
@@ -122,8 +126,10 @@ Verdict refuses_bad_fields(Counterpart& kit) {
     for (const auto& [at, r] : kit.heard_of<MergeResponse>()) {
       if (r.from != kit.peer() || r.request_id != b.request.request_id) continue;
       if (r.decision == Decision::reject && r.reason == RejectReason::bad_request) continue;
-      return fail("MergeResponse", "decision", "no answer, or reject (bad_request), to request " +
-                  std::to_string(b.request.request_id) + " with " + b.what, answer_text(r), at);
+      return fail(
+          "MergeResponse", "decision",
+          "no answer, or reject (bad_request), to request " + std::to_string(b.request.request_id) + " with " + b.what,
+          answer_text(r), at);
     }
   }
   return pass("no request with a bad field was answered as valid");
@@ -152,8 +158,10 @@ Verdict keeps_publishing_state(Counterpart& kit) {
   }
   if (!last || kit.now() - last->stamp > freshness + grace(kit)) {
     return fail("VehicleState", "stamp_ns", "a state newer than " + seconds_text(kit.now() - freshness - grace(kit)),
-                last ? "the last state stamped " + seconds_text(last->stamp) + " (seq " + std::to_string(last->seq) + ")"
-                     : "no state", kit.now());
+                last
+                    ? "the last state stamped " + seconds_text(last->stamp) + " (seq " + std::to_string(last->seq) + ")"
+                    : "no state",
+                kit.now());
   }
   return pass("states every " + seconds_text(kit.plan().step) + " through the negotiation, seq " +
               std::to_string(last->seq));
@@ -192,9 +200,11 @@ Verdict keeps_out_of_granted_area(Counterpart& kit) {
     return broke.has_value();
   });
   if (broke) {
-    return fail("VehicleState", "accel_mps2", "at most " + number_text(tolerance) + " m/s^2 while " +
-                std::string(kit_ego) + " moves into the granted area", number_text(broke->second.accel_mps2) +
-                " m/s^2 (speed " + number_text(broke->second.speed_mps) + " m/s)", broke->first);
+    return fail(
+        "VehicleState", "accel_mps2",
+        "at most " + number_text(tolerance) + " m/s^2 while " + std::string(kit_ego) + " moves into the granted area",
+        number_text(broke->second.accel_mps2) + " m/s^2 (speed " + number_text(broke->second.speed_mps) + " m/s)",
+        broke->first);
   }
   if (auto f = referee_failure(kit)) return *f;
   MergeStatus done = started;

@@ -64,8 +64,8 @@ std::optional<std::string> scene_text(std::string_view name, const VehicleId& pe
     std::ostringstream iut;
     iut << "merging { strategy: NEW target_lane: 2 merge_after_s: " << merge_after_s << " }";
     s << head(name, options) << "# The IUT is the merging vehicle; the kit plays f2 and l2"
-      << (name == "merging-rival" ? ", and vb, an earlier merger.\n" : ".\n")
-      << vehicle(peer, 1, 0.0, iut.str()) << vehicle(kit_f2, 2, -(p.vehicle_length_m + gap), driving)
+      << (name == "merging-rival" ? ", and vb, an earlier merger.\n" : ".\n") << vehicle(peer, 1, 0.0, iut.str())
+      << vehicle(kit_f2, 2, -(p.vehicle_length_m + gap), driving)
       << vehicle(kit_l2, 2, p.vehicle_length_m + l2_clearance_m, driving);
     if (name == "merging-rival") s << vehicle(kit_rival, 3, rival_ahead_m, merging_now);
     return s.str();

@@ -27,8 +27,7 @@ std::string Verdict::line() const {
   return text;
 }
 
-Verdict fail(std::string message, std::string field, std::string expected, std::string actual,
-             std::optional<Time> at) {
+Verdict fail(std::string message, std::string field, std::string expected, std::string actual, std::optional<Time> at) {
   Verdict v;
   v.outcome = Outcome::failed;
   v.message = std::move(message);

@@ -38,12 +38,11 @@ FailureResults run_failures(const sim::FailureTrialSetup& base, const std::vecto
   r.trials = trials;
   options.point_keys.clear();
   for (const auto& p : points) options.point_keys.push_back(failure_point_key(p));
-  r.outcomes = run_trials<FailureOutcome>(points.size(), trials, options,
-                                          [&](std::size_t point, std::size_t, std::uint64_t seed) {
-                                            const auto t = sim::run_failure_trial(
-                                                failure_setup(base, points[point], seed), seed);
-                                            return FailureOutcome{t.state, t.time_cost_s};
-                                          });
+  r.outcomes = run_trials<FailureOutcome>(
+      points.size(), trials, options, [&](std::size_t point, std::size_t, std::uint64_t seed) {
+        const auto t = sim::run_failure_trial(failure_setup(base, points[point], seed), seed);
+        return FailureOutcome{t.state, t.time_cost_s};
+      });
   return r;
 }
 
@@ -70,8 +69,8 @@ std::vector<Table2Row> table2_rows(const FailureResults& results) {
   for (std::size_t i = 0; i < results.points.size(); ++i) {
     const auto first = results.outcomes.begin() + static_cast<std::ptrdiff_t>(i * results.trials);
     const std::vector<FailureOutcome> of(first, first + static_cast<std::ptrdiff_t>(results.trials));
-    out.push_back(table2_row(results.points[i].strategy == StrategyKind::rss ? "rss" : "new",
-                             results.points[i].flow_veh_h, of));
+    out.push_back(
+        table2_row(results.points[i].strategy == StrategyKind::rss ? "rss" : "new", results.points[i].flow_veh_h, of));
   }
   return out;
 }
@@ -111,13 +110,12 @@ LossResults run_loss(const sim::MergeTrialSetup& base, const std::vector<LossPoi
     setups.push_back(loss_setup(base, p));
     options.point_keys.push_back(point_key({p.arm, p.flow_veh_h}));
   }
-  r.outcomes = run_trials<LossOutcome>(points.size(), trials, options,
-                                       [&](std::size_t point, std::size_t, std::uint64_t seed) {
-                                         const auto t = sim::run_merge_trial(setups[point], seed);
-                                         return LossOutcome{outcome_of(t), t.stats.requests_sent,
-                                                            t.stats.acquiesced,
-                                                            static_cast<std::uint32_t>(t.violations.size())};
-                                       });
+  r.outcomes =
+      run_trials<LossOutcome>(points.size(), trials, options, [&](std::size_t point, std::size_t, std::uint64_t seed) {
+        const auto t = sim::run_merge_trial(setups[point], seed);
+        return LossOutcome{outcome_of(t), t.stats.requests_sent, t.stats.acquiesced,
+                           static_cast<std::uint32_t>(t.violations.size())};
+      });
   return r;
 }
 

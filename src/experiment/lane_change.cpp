@@ -69,10 +69,10 @@ LaneChangeResults run_lane_change(const sim::MergeTrialSetup& base, const std::v
     setups.push_back(trial_setup(base, p));
     options.point_keys.push_back(point_key(p));
   }
-  r.outcomes = run_trials<TrialOutcome>(points.size(), trials, options,
-                                        [&](std::size_t point, std::size_t, std::uint64_t seed) {
-                                          return outcome_of(sim::run_merge_trial(setups[point], seed));
-                                        });
+  r.outcomes =
+      run_trials<TrialOutcome>(points.size(), trials, options, [&](std::size_t point, std::size_t, std::uint64_t seed) {
+        return outcome_of(sim::run_merge_trial(setups[point], seed));
+      });
   return r;
 }
 

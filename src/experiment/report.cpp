@@ -143,9 +143,8 @@ std::string to_csv(const std::vector<Fig9Row>& rows) {
   std::ostringstream os;
   os << fig9_header << '\n';
   for (const auto& r : rows) {
-    os << r.strategy << ',' << fmt(-1, r.consent_probability) << ',' << fmt(-1, r.flow_veh_h) << ',' << r.trials
-       << ',' << fmt(3, r.mean_time_s) << ',' << fmt(3, r.ci95_s) << ',' << fmt(4, r.capped_share)
-       << '\n';
+    os << r.strategy << ',' << fmt(-1, r.consent_probability) << ',' << fmt(-1, r.flow_veh_h) << ',' << r.trials << ','
+       << fmt(3, r.mean_time_s) << ',' << fmt(3, r.ci95_s) << ',' << fmt(4, r.capped_share) << '\n';
   }
   return os.str();
 }
@@ -188,8 +187,9 @@ std::string fig9_plot_script(const std::vector<Fig9Row>& rows, const std::string
   const std::size_t trials = rows.empty() ? 0 : rows.front().trials;
   os << "# Fig 9 (row experiment fig9): mean time cost of a discretionary lane change against target-lane flow.\n"
      << terminal(1400, 900) << "set output " << quoted(png_path) << "\n"
-     << "set title " << quoted("Fig 9: mean time cost of a discretionary lane change (" + std::to_string(trials) +
-                               " trials per point, bars: 95% confidence interval)")
+     << "set title "
+     << quoted("Fig 9: mean time cost of a discretionary lane change (" + std::to_string(trials) +
+               " trials per point, bars: 95% confidence interval)")
      << "\nset xlabel 'target-lane flow (veh/h)'\nset ylabel 'mean time cost (s)'\n"
      << "set grid\nset key top left box opaque\nset yrange [0:*]\nset xtics 200\n"
      << "set object 1 rect from graph 0, first 0 to graph 1, first 60 behind fc rgb '#e5f5e0' fs solid noborder\n"
@@ -244,13 +244,13 @@ std::string fig10_plot_script(const std::vector<Fig10Row>& rows, const std::stri
       }
       os << "EOD\n";
     }
-    os << "set title " << quoted(std::string(1, static_cast<char>('a' + k)) + ") target-lane flow " +
-                                 fmt(-1, flows[k]) + " veh/h")
+    os << "set title "
+       << quoted(std::string(1, static_cast<char>('a' + k)) + ") target-lane flow " + fmt(-1, flows[k]) + " veh/h")
        << "\nplot ";
     for (std::size_t i = 0; i < arms.size(); ++i) {
       if (i > 0) os << ", \\\n     ";
-      os << "$p" << k << "arm" << i << " using 1:2 with linespoints lw 2 pt 7 lc rgb '" << arm_colour(i)
-         << "' title " << quoted(arms[i].first);
+      os << "$p" << k << "arm" << i << " using 1:2 with linespoints lw 2 pt 7 lc rgb '" << arm_colour(i) << "' title "
+         << quoted(arms[i].first);
     }
     os << "\n";
   }
@@ -259,7 +259,8 @@ std::string fig10_plot_script(const std::vector<Fig10Row>& rows, const std::stri
 }
 
 // Rows 1-3 of the comparison: the claims of Section 5 (Fig 9, Fig 10).
-static void section5_rows(std::ostringstream& os, const std::vector<Fig9Row>& fig9, const std::vector<Fig10Row>& fig10) {
+static void section5_rows(std::ostringstream& os, const std::vector<Fig9Row>& fig9,
+                          const std::vector<Fig10Row>& fig10) {
   // 1. RSS: above 2 min for flows above about 1160 veh/h.
   {
     std::vector<Fig9Row> rss;
@@ -289,9 +290,8 @@ static void section5_rows(std::ostringstream& os, const std::vector<Fig9Row>& fi
         const Fig9Row& b = rss[first];
         const double cross =
             a.flow_veh_h + (120.0 - a.mean_time_s) * (b.flow_veh_h - a.flow_veh_h) / (b.mean_time_s - a.mean_time_s);
-        ours = "the RSS mean passes 120 s at about " + fmt(0, cross) + " veh/h (" + fmt(1, a.mean_time_s) +
-               " s at " + fmt(-1, a.flow_veh_h) + ", " + fmt(1, b.mean_time_s) + " s at " +
-               fmt(-1, b.flow_veh_h) + " veh/h)";
+        ours = "the RSS mean passes 120 s at about " + fmt(0, cross) + " veh/h (" + fmt(1, a.mean_time_s) + " s at " +
+               fmt(-1, a.flow_veh_h) + ", " + fmt(1, b.mean_time_s) + " s at " + fmt(-1, b.flow_veh_h) + " veh/h)";
         agrees = std::abs(cross - 1160.0) <= 100.0;
       }
       ours += "; " + fmt(1, rss.back().mean_time_s) + " s at " + fmt(-1, rss.back().flow_veh_h) +
@@ -317,8 +317,8 @@ static void section5_rows(std::ostringstream& os, const std::vector<Fig9Row>& fi
     ours << "largest mean over all flows: ";
     bool first = true;
     for (const auto& [p, w] : worst) {
-      ours << (first ? "" : ", ") << "p = " << fmt(-1, p) << ": " << fmt(1, w.first) << " s (at "
-           << fmt(-1, w.second) << " veh/h)";
+      ours << (first ? "" : ", ") << "p = " << fmt(-1, p) << ": " << fmt(1, w.first) << " s (at " << fmt(-1, w.second)
+           << " veh/h)";
       first = false;
     }
     os << "| new strategy: lane change within 1 min when at least 25 % of target-lane vehicles consent (Fig 9) | "
@@ -360,7 +360,6 @@ static void section5_rows(std::ostringstream& os, const std::vector<Fig9Row>& fi
     os << "| new strategy: success rate stable above 69 % (Fig 10) | " << (text.empty() ? "no rows" : text) << " | "
        << (agrees ? "yes (at the largest budget)" : "no") << " |\n";
   }
-
 }
 
 std::string comparison_markdown(const std::vector<Fig9Row>& fig9, const std::vector<Fig10Row>& fig10,
@@ -371,8 +370,9 @@ std::string comparison_markdown(const std::vector<Fig9Row>& fig9, const std::vec
   const bool section5 = !fig9.empty() || !fig10.empty() || table2.empty();
   os << "| paper (Section 5 / 6.3) | this project ("
      << (section5 ? std::to_string(trials) + " trials per point" : std::string())
-     << (table2.empty() ? std::string() : (section5 ? "; " : "") + std::string("Table 2: ") +
-                                              std::to_string(trials2) + " trials a point")
+     << (table2.empty()
+             ? std::string()
+             : (section5 ? "; " : "") + std::string("Table 2: ") + std::to_string(trials2) + " trials a point")
      << ") | agrees |\n"
      << "|---|---|---|\n";
   if (section5) section5_rows(os, fig9, fig10);
@@ -415,8 +415,8 @@ std::variant<std::vector<Table2Row>, std::string> parse_table2_csv(const std::st
   return parse_csv<Table2Row>(text, table2_header, 7, [](const std::vector<std::string>& f, Table2Row& r) {
     double trials = 0.0, no_merge = 0.0;
     const bool ok = to_number(f[1], r.flow_veh_h) && to_number(f[2], trials) && to_number(f[3], r.state1_share) &&
-                    to_number(f[4], r.state2_share) && to_number(f[5], r.state3_share) &&
-                    to_number(f[6], no_merge) && trials >= 0.0 && no_merge >= 0.0 && no_merge <= trials;
+                    to_number(f[4], r.state2_share) && to_number(f[5], r.state3_share) && to_number(f[6], no_merge) &&
+                    trials >= 0.0 && no_merge >= 0.0 && no_merge <= trials;
     r.trials = static_cast<std::size_t>(trials);
     r.no_merge = static_cast<std::size_t>(no_merge);
     return ok;
@@ -467,8 +467,7 @@ std::variant<std::vector<LossRow>, std::string> parse_loss_csv(const std::string
   return parse_csv<LossRow>(text, loss_header, 6, [](const std::vector<std::string>& f, LossRow& r) {
     double trials = 0.0, collisions = 0.0;
     const bool ok = to_number(f[1], r.loss) && to_number(f[2], trials) && to_number(f[3], r.completed_share) &&
-                    to_number(f[4], collisions) && to_number(f[5], r.mean_time_s) && trials >= 0.0 &&
-                    collisions >= 0.0;
+                    to_number(f[4], collisions) && to_number(f[5], r.mean_time_s) && trials >= 0.0 && collisions >= 0.0;
     r.trials = static_cast<std::size_t>(trials);
     r.collisions = static_cast<std::size_t>(collisions);
     return ok;

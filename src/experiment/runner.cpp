@@ -60,7 +60,8 @@ void for_each_index(std::size_t count, unsigned threads, const std::function<voi
       }
     }
   };
-  const unsigned n = static_cast<unsigned>(std::min<std::size_t>(worker_count(threads), std::max<std::size_t>(count, 1)));
+  const unsigned n =
+      static_cast<unsigned>(std::min<std::size_t>(worker_count(threads), std::max<std::size_t>(count, 1)));
   std::vector<std::thread> workers;
   workers.reserve(n > 0 ? n - 1 : 0);
   for (unsigned t = 1; t < n; ++t) workers.emplace_back(work);

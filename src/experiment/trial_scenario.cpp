@@ -26,8 +26,8 @@ const char* responder_name(ResponderKind k) {
 std::string trial_scenario_text(const sim::MergeTrialSetup& s, std::uint64_t seed, const std::string& name) {
   const Params& p = s.params;
   std::ostringstream os;
-  os << "# One trial of `row experiment`: run_merge_trial(" << to_string(s.strategy) << ", flow "
-     << exact(s.flow_veh_h) << " veh/h, consent " << exact(s.consent_probability) << ", seed " << seed
+  os << "# One trial of `row experiment`: run_merge_trial(" << to_string(s.strategy) << ", flow " << exact(s.flow_veh_h)
+     << " veh/h, consent " << exact(s.consent_probability) << ", seed " << seed
      << "), every vehicle placed with its own random stream.\n"
      << "schema_version: 1\n"
      << "name: \"" << name << "\"\n"

@@ -3,8 +3,8 @@
 #include <map>
 #include <utility>
 
-#include "row/model/params.hpp"
 #include "row/faults/fault_agents.hpp"
+#include "row/model/params.hpp"
 
 namespace row::faults {
 
@@ -72,7 +72,8 @@ class Silent final : public FaultAgent {
 class LateAnswers final : public FaultAgent {
  public:
   LateAnswers(const FaultSetup& s, const Params& p) : delay_(s.delay), window_(p.feedback_window) {}
-  void hear(Time now, const VehicleState& self, const Perception& perceived, const std::vector<Message>& inbox) override;
+  void hear(Time now, const VehicleState& self, const Perception& perceived,
+            const std::vector<Message>& inbox) override;
   void filter(Time now, const VehicleState& self, std::vector<Message>& outbox) override;
 
  private:
@@ -93,7 +94,8 @@ class ContradictoryAnswers final : public FaultAgent {
 class Impersonate final : public FaultAgent {
  public:
   Impersonate(const FaultSetup& s, VehicleId self) : forge_(s.forge), self_(std::move(self)) {}
-  void hear(Time now, const VehicleState& self, const Perception& perceived, const std::vector<Message>& inbox) override;
+  void hear(Time now, const VehicleState& self, const Perception& perceived,
+            const std::vector<Message>& inbox) override;
   void filter(Time now, const VehicleState& self, std::vector<Message>& outbox) override;
 
  private:
@@ -115,7 +117,8 @@ class MalformedSamples final : public FaultAgent {
 class CrashOrFreeze final : public FaultAgent {
  public:
   CrashOrFreeze(const FaultSetup& s, VehicleId self, Liveness end) : setup_(s), self_(std::move(self)), end_(end) {}
-  void hear(Time now, const VehicleState& self, const Perception& perceived, const std::vector<Message>& inbox) override;
+  void hear(Time now, const VehicleState& self, const Perception& perceived,
+            const std::vector<Message>& inbox) override;
   Liveness liveness() const noexcept override { return dead_ ? end_ : Liveness::alive; }
 
  private:

@@ -20,7 +20,8 @@ std::vector<LostVehicle> run_inproc(const scenario::Plan& plan, const StepSink& 
   for (Step k = 0; k < last; ++k) {
     world.step();
     for (const auto& v : world.vehicles()) {
-      const bool known = std::any_of(lost.begin(), lost.end(), [&](const LostVehicle& l) { return l.id == v->setup().id; });
+      const bool known =
+          std::any_of(lost.begin(), lost.end(), [&](const LostVehicle& l) { return l.id == v->setup().id; });
       if (v->liveness() != Liveness::alive && !known) {
         lost.push_back({v->setup().id, k, v->liveness() == Liveness::crashed ? "crashed" : "frozen"});
       }

@@ -140,7 +140,8 @@ std::vector<std::string> RunJudge::unmet() const {
   }
   for (const auto& id : e.stays) {
     const auto it = final_.find(id);
-    const bool in_origin = it != final_.end() && it->second.lane == origin_of(id) && it->second.target_lane == it->second.lane;
+    const bool in_origin =
+        it != final_.end() && it->second.lane == origin_of(id) && it->second.target_lane == it->second.lane;
     if (completed(id) || !in_origin) out.push_back(id + " was to stay in its lane and did not");
   }
   for (const auto& id : e.returns) {
@@ -167,9 +168,11 @@ std::vector<std::string> RunJudge::unmet() const {
   }
   for (const auto& x : e.statuses) {
     const bool seen = std::any_of(statuses_.begin(), statuses_.end(), [&](const MergeStatus& s) {
-      return s.vehicle == x.vehicle && x.phase == to_string(s.phase) && (x.reason.empty() || x.reason == to_string(s.reason));
+      return s.vehicle == x.vehicle && x.phase == to_string(s.phase) &&
+             (x.reason.empty() || x.reason == to_string(s.reason));
     });
-    if (!seen) out.push_back("no status " + x.phase + (x.reason.empty() ? "" : " (" + x.reason + ")") + " from " + x.vehicle);
+    if (!seen)
+      out.push_back("no status " + x.phase + (x.reason.empty() ? "" : " (" + x.reason + ")") + " from " + x.vehicle);
   }
   if (e.collisions && referee_.collisions().size() != *e.collisions) {
     out.push_back(std::to_string(*e.collisions) + " collisions expected, " +

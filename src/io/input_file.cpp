@@ -31,7 +31,7 @@ std::optional<InputError> kind_problem(const struct stat& st, std::uint64_t max_
   const auto size = static_cast<std::uint64_t>(st.st_size);
   if (size > max_bytes) {
     return error(std::to_string(size) + " bytes, more than the limit of " + std::to_string(max_bytes) +
-                           " bytes for this kind of file");
+                 " bytes for this kind of file");
   }
   return std::nullopt;
 }

@@ -12,8 +12,8 @@ namespace {
 bool scene_speeds_valid(const GapScene& s, const Params& p) {
   if (!speed_in_range(s.v_ego_mps, p)) return false;
   for (const auto* n : {&s.l1, &s.l2, &s.f2}) {
-    if (*n && (!speed_in_range((*n)->speed_mps, p) || !std::isfinite((*n)->gap_m) ||
-               !std::isfinite((*n)->accel_mps2))) {
+    if (*n &&
+        (!speed_in_range((*n)->speed_mps, p) || !std::isfinite((*n)->gap_m) || !std::isfinite((*n)->accel_mps2))) {
       return false;
     }
   }

@@ -26,8 +26,8 @@ TopicFaults& ChannelFaults::of(Topic t) { return topics.at(slot_of(t).value_or(t
 const TopicFaults& ChannelFaults::of(Topic t) const { return topics.at(slot_of(t).value_or(topics.size())); }
 
 std::optional<Topic> faultable_topic(std::string_view name) noexcept {
-  for (Topic t : {Topic::vehicle_state, Topic::merge_intent, Topic::merge_request, Topic::merge_response,
-                  Topic::merge_status}) {
+  for (Topic t :
+       {Topic::vehicle_state, Topic::merge_intent, Topic::merge_request, Topic::merge_response, Topic::merge_status}) {
     const std::string_view full = topic_name(t);
     if (name == full || (full.substr(0, 4) == "row_" && name == full.substr(4))) return t;
   }

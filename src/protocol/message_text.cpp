@@ -51,12 +51,8 @@ auto key(const VehicleState& v) {
   return std::tie(v.stamp, v.seq, v.position_m, v.lane, v.target_lane, v.speed_mps, v.accel_mps2, v.lateral_progress);
 }
 auto key(const MergeIntent& i) { return std::tie(i.stamp, i.from_lane, i.to_lane, i.since, i.active); }
-auto key(const MergeRequest& r) {
-  return std::tie(r.request_id, r.to, r.version, r.target_lane, r.sent_at, r.gap_m);
-}
-auto key(const MergeResponse& r) {
-  return std::tie(r.request_id, r.to, r.version, r.decision, r.reason, r.sent_at);
-}
+auto key(const MergeRequest& r) { return std::tie(r.request_id, r.to, r.version, r.target_lane, r.sent_at, r.gap_m); }
+auto key(const MergeResponse& r) { return std::tie(r.request_id, r.to, r.version, r.decision, r.reason, r.sent_at); }
 auto key(const MergeStatus& s) { return std::tie(s.stamp, s.request_id, s.phase, s.reason, s.version); }
 auto key(const ClockTick& t) { return std::tie(t.step, t.time, t.expected_samples); }
 auto key(const StepReport& r) { return std::tie(r.step, r.samples_written); }

@@ -31,9 +31,7 @@ Check check_stamp(Time stamp, Time now, const ValidationLimits& l) {
   return {};
 }
 
-Check check_version(std::uint16_t version) {
-  return version == protocol_version ? Check{} : Refusal::bad_version;
-}
+Check check_version(std::uint16_t version) { return version == protocol_version ? Check{} : Refusal::bad_version; }
 
 // The first refusal of a list of checks, in order.
 Check first(std::initializer_list<Check> checks) {

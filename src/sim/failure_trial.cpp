@@ -73,7 +73,7 @@ FailureTrialResult run_failure_trial(const FailureTrialSetup& s, std::uint64_t s
   r.vehicles = world.vehicles().size();
   const LaneChangeStrategy& ego = *world.vehicles().front()->strategy();
   Referee referee(s.params);
-  std::vector<VehicleState> states;  // every step's, in one buffer
+  std::vector<VehicleState> states;                                         // every step's, in one buffer
   world.on_sent = [&](const Message& msg, Time) { referee.observe(msg); };  // states: judged below
   for (;;) {
     const bool moving = ego.stats().started_at.has_value();

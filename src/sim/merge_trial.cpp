@@ -62,7 +62,7 @@ MergeTrialResult run_merge_trial(const MergeTrialSetup& s, std::uint64_t seed) {
   r.vehicles = world.vehicles().size();
   const Vehicle& ego = *world.vehicles().front();
   Referee referee(s.params);
-  std::vector<VehicleState> states;  // every step's, in one buffer
+  std::vector<VehicleState> states;                                     // every step's, in one buffer
   world.on_sent = [&](const Message& m, Time) { referee.observe(m); };  // states: judged below
   while (world.now() < s.time_cap) {
     world.step();

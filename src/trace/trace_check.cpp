@@ -107,7 +107,8 @@ std::optional<std::string> problem_of(const MergeIntent& i) {
 std::optional<std::string> problem_of(const MergeRequest& r) {
   return first({id_problem("merge_request from", r.from), id_problem("merge_request to", r.to),
                 lane_problem("merge_request target_lane", r.target_lane),
-                time_problem("merge_request sent_at", r.sent_at), range_problem("merge_request gap_m", r.gap_m, -physical.max_abs_gap_m, physical.max_abs_gap_m)});
+                time_problem("merge_request sent_at", r.sent_at),
+                range_problem("merge_request gap_m", r.gap_m, -physical.max_abs_gap_m, physical.max_abs_gap_m)});
 }
 std::optional<std::string> problem_of(const MergeResponse& r) {
   return first({id_problem("merge_response from", r.from), id_problem("merge_response to", r.to),
@@ -116,10 +117,9 @@ std::optional<std::string> problem_of(const MergeResponse& r) {
                 time_problem("merge_response sent_at", r.sent_at)});
 }
 std::optional<std::string> problem_of(const MergeStatus& s) {
-  return first({id_problem("merge_status vehicle", s.vehicle),
-                enum_problem("merge_status phase", s.phase, last_merge_phase),
-                enum_problem("merge_status reason", s.reason, last_status_reason),
-                time_problem("merge_status stamp", s.stamp)});
+  return first(
+      {id_problem("merge_status vehicle", s.vehicle), enum_problem("merge_status phase", s.phase, last_merge_phase),
+       enum_problem("merge_status reason", s.reason, last_status_reason), time_problem("merge_status stamp", s.stamp)});
 }
 std::optional<std::string> problem_of(const ClockTick&) { return std::string("clock ticks are not recorded"); }
 std::optional<std::string> problem_of(const StepReport&) { return std::string("step reports are not recorded"); }

@@ -133,8 +133,10 @@ class Decoder {
     if (!run_ || !run_->any_entry()) {
       return TraceError{at, "trace ends after its header without its end record (footer): incomplete", true};
     }
-    return TraceError{at, "trace ends after step " + std::to_string(run_->last_step()) +
-                              " without its end record (footer): incomplete", true};
+    return TraceError{
+        at,
+        "trace ends after step " + std::to_string(run_->last_step()) + " without its end record (footer): incomplete",
+        true};
   }
 
  private:

@@ -33,15 +33,16 @@ std::variant<BackendConfig, Error> checked(std::string_view vendor, const Backen
   if (vendor == "inproc") return Error{Status::not_supported, "make_backend: the inproc backend has no DDS Security"};
   SecurityFiles& f = c.security;
   const std::pair<const char*, std::string*> files[] = {
-      {"identity_ca", &f.identity_ca},       {"identity_certificate", &f.identity_certificate},
-      {"private_key", &f.private_key},       {"permissions_ca", &f.permissions_ca},
-      {"governance", &f.governance},         {"permissions", &f.permissions}};
+      {"identity_ca", &f.identity_ca}, {"identity_certificate", &f.identity_certificate},
+      {"private_key", &f.private_key}, {"permissions_ca", &f.permissions_ca},
+      {"governance", &f.governance},   {"permissions", &f.permissions}};
   for (const auto& [name, path] : files) {
     if (path->empty()) return Error{Status::invalid_argument, std::string{"security: no "} + name + " file"};
     std::error_code ec;
     const auto absolute = std::filesystem::absolute(*path, ec);
     if (ec) {
-      return Error{Status::invalid_argument, std::string{"security: cannot read the "} + name + " file '" + *path + "'"};
+      return Error{Status::invalid_argument,
+                   std::string{"security: cannot read the "} + name + " file '" + *path + "'"};
     }
     // The vendor's security plugins open the file themselves: refuse a FIFO, a device or a huge file first.
     auto checked = io::open_input(absolute.string(), io::max_security_file_bytes);

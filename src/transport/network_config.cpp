@@ -19,8 +19,8 @@ Error bad(std::string message) { return Error{Status::invalid_argument, "--netwo
 
 bool valid_interface(std::string_view name) {
   return !name.empty() && name.size() < IFNAMSIZ && std::all_of(name.begin(), name.end(), [](char c) {
-           return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '.' || c == '_' || c == '-';
-         });
+    return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '.' || c == '_' || c == '-';
+  });
 }
 
 bool valid_ipv4(const std::string& address) {
@@ -154,8 +154,10 @@ std::optional<std::string> interface_ipv4(const std::string& interface) {
 std::variant<std::string, Error> cyclonedds_network_xml(const NetworkSettings& s) {
   if (s.kind == Kind::loopback) return std::string{};
   if (s.kind == Kind::discovery_server) {
-    return bad("cyclonedds has no discovery server (a Fast DDS protocol); without multicast use "
-               "peers:ADDR,ADDR,...@" + s.interface + " (unicast discovery of every host)");
+    return bad(
+        "cyclonedds has no discovery server (a Fast DDS protocol); without multicast use "
+        "peers:ADDR,ADDR,...@" +
+        s.interface + " (unicast discovery of every host)");
   }
   const bool multicast = s.kind == Kind::interface;
   std::ostringstream x;
@@ -165,8 +167,7 @@ std::variant<std::string, Error> cyclonedds_network_xml(const NetworkSettings& s
     << "  <Domain id=\"any\">\n"
     << "    <General>\n"
     << "      <Interfaces>\n"
-    << "        <NetworkInterface name=\"" << s.interface << "\"" << (multicast ? " multicast=\"true\"" : "")
-    << "/>\n"
+    << "        <NetworkInterface name=\"" << s.interface << "\"" << (multicast ? " multicast=\"true\"" : "") << "/>\n"
     << "      </Interfaces>\n"
     << "      <AllowMulticast>" << (multicast ? "true" : "false") << "</AllowMulticast>\n";
   if (multicast) {

@@ -78,9 +78,7 @@ bool MergingBase::arbitrate(const StrategyInput& in, StrategyOutput& out) {
   own.since = intent_since_.value_or(in.now);
   const FcfsVerdict v = judge_fcfs(own, *in.ego, intents_, *in.perceived, setup_.params);
   switch (v.outcome) {
-    case FcfsOutcome::clear:
-      yielding_to_.reset();
-      return true;
+    case FcfsOutcome::clear: yielding_to_.reset(); return true;
     case FcfsOutcome::yield:
       if (stage_ == Stage::negotiation) end_negotiation(in.now);
       if (yielding_to_ != v.winner) send_status(in, MergePhase::declined, StatusReason::yielded, out);
@@ -112,8 +110,8 @@ const Perceived* MergingBase::intruder(const StrategyInput& in) const {
     const bool ahead = s.position_m > ego.position_m;
     const double d = ahead ? gap_ahead(ego, s, p) : gap_behind(ego, s, p);
     const auto f = ahead ? forbidden_l2(ego.speed_mps, s.speed_mps, p) : forbidden_f2(ego.speed_mps, s.speed_mps, p);
-    if (d < f.value_or(0.0) && (!found || std::abs(s.position_m - ego.position_m) <
-                                              std::abs(found->state.position_m - ego.position_m))) {
+    if (d < f.value_or(0.0) &&
+        (!found || std::abs(s.position_m - ego.position_m) < std::abs(found->state.position_m - ego.position_m))) {
       found = &x;
     }
   }
@@ -209,9 +207,9 @@ void MergingBase::act(const StrategyInput& in, const Neighbours& n, StrategyOutp
   }
   double a = std::clamp(0.8 * (v_goal - ego.speed_mps), -p.comfort_brake_mps2, p.a_max_accel_mps2);
 
-  const bool f2_accelerating = n.f2 && n.f2->state.accel_mps2 > p.accel_tolerance_mps2 &&
-                               gap_behind(ego, n.f2->state, p) <
-                                   negotiable_boundary_f2(ego.speed_mps, n.f2->state.speed_mps, p).value_or(0.0);
+  const bool f2_accelerating =
+      n.f2 && n.f2->state.accel_mps2 > p.accel_tolerance_mps2 &&
+      gap_behind(ego, n.f2->state, p) < negotiable_boundary_f2(ego.speed_mps, n.f2->state.speed_mps, p).value_or(0.0);
   if (f2_accelerating || following_f2_) {
     const double v_after = std::min(p.v_max_mps, std::max(ego.speed_mps, n.f2 ? n.f2->state.speed_mps : 0.0));
     const bool entered = ego.lateral_progress >= p.lane_entry_progress;

@@ -38,14 +38,14 @@ class MergingBase : public LaneChangeStrategy {
   StrategySetup setup_;
   Stage stage_ = Stage::longitudinal_adjustment;
   MergeStats stats_;
-  std::set<VehicleId> refused_;   // followers whose negotiable area has become forbidden to the ego
+  std::set<VehicleId> refused_;  // followers whose negotiable area has become forbidden to the ego
   RequestId current_request_ = 0;
   std::optional<Time> intent_since_;
   std::optional<Time> give_up_at_;
-  IntentBoard intents_;                // other vehicles' newest turn signals
+  IntentBoard intents_;                   // other vehicles' newest turn signals
   std::optional<VehicleId> yielding_to_;  // FCFS: the vehicle whose earlier intent we respect now
-  std::optional<Time> retry_at_;       // FCFS: three or more contended; a new intent then
-  bool following_f2_ = false;      // Section 6.2.1 ii: accelerating with f2 to complete
+  std::optional<Time> retry_at_;          // FCFS: three or more contended; a new intent then
+  bool following_f2_ = false;             // Section 6.2.1 ii: accelerating with f2 to complete
 
  private:
   void act(const StrategyInput& in, const Neighbours& n, StrategyOutput& out);

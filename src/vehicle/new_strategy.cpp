@@ -187,9 +187,7 @@ std::unique_ptr<LaneChangeStrategy> make_strategy(const StrategySetup& setup) {
   return std::make_unique<detail::NewStrategy>(setup);
 }
 
-const char* to_string(StrategyKind k) noexcept {
-  return k == StrategyKind::rss ? "rss" : "new";
-}
+const char* to_string(StrategyKind k) noexcept { return k == StrategyKind::rss ? "rss" : "new"; }
 
 const char* to_string(Stage s) noexcept {
   switch (s) {

@@ -53,11 +53,11 @@ void lane_neighbours(const VehicleState& ego, LaneIndex lane, const Perception& 
                      const Perceived*& follower) {
   const auto first = std::lower_bound(index.begin(), index.end(), lane,
                                       [](const Perception::LaneSlot& s, LaneIndex l) { return s.lane < l; });
-  const auto last = std::upper_bound(first, index.end(), lane,
-                                     [](LaneIndex l, const Perception::LaneSlot& s) { return l < s.lane; });
+  const auto last =
+      std::upper_bound(first, index.end(), lane, [](LaneIndex l, const Perception::LaneSlot& s) { return l < s.lane; });
   const double x = ego.position_m;
-  const auto ahead = std::upper_bound(first, last, x,
-                                      [](double v, const Perception::LaneSlot& s) { return v < s.position_m; });
+  const auto ahead =
+      std::upper_bound(first, last, x, [](double v, const Perception::LaneSlot& s) { return v < s.position_m; });
   const auto items = perceived.begin();
   auto pick = [&](const Perception::LaneSlot& s, const Perceived*& best, double& best_d, std::uint32_t& best_item,
                   double d) {
@@ -118,7 +118,8 @@ const std::vector<Perception::LaneSlot>* Perception::lane_index() const {
     for (std::size_t i = 0; i < n; ++i) {
       const VehicleState& v = items[static_cast<std::ptrdiff_t>(i)].second.state;
       index_.push_back(LaneSlot{v.lane, v.position_m, static_cast<std::uint32_t>(i), false});
-      if (v.target_lane != v.lane) index_.push_back(LaneSlot{v.target_lane, v.position_m, static_cast<std::uint32_t>(i), true});
+      if (v.target_lane != v.lane)
+        index_.push_back(LaneSlot{v.target_lane, v.position_m, static_cast<std::uint32_t>(i), true});
     }
   }
   if (index_usable_ && !same_slots) {

@@ -177,7 +177,8 @@ void Referee::judge_move_in_progress(Time now, const VehicleState& mover, const 
   const double d = gap_behind(mover, *f2, p);
   const double f = forbidden_f2(mover.speed_mps, f2->speed_mps, p).value_or(0.0);
   if (d < f && !f2_closing) {
-    add({now, mover.id, f2->id, ViolationKind::entered_forbidden_area, metres("F(f2,ego) during the move, Eq 6", d, f)});
+    add({now, mover.id, f2->id, ViolationKind::entered_forbidden_area,
+         metres("F(f2,ego) during the move, Eq 6", d, f)});
   }
 }
 
@@ -343,7 +344,8 @@ void Referee::judge(Time now, const std::vector<VehicleState>& given) {
   }
   if (same_as_last_) {  // the same vehicles in the same order: their entries by rank, no lookup
     const auto entries = previous_.begin();
-    for (std::size_t i = 0; i < states.size(); ++i) entries[static_cast<std::ptrdiff_t>(last_slots_[i])].second = states[i];
+    for (std::size_t i = 0; i < states.size(); ++i)
+      entries[static_cast<std::ptrdiff_t>(last_slots_[i])].second = states[i];
     return;
   }
   for (const auto& v : states) previous_[v.id] = v;

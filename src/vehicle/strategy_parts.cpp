@@ -54,7 +54,7 @@ double follow_limit(const VehicleState& ego, const Perceived* leader, const Para
   const double gap = gap_ahead(ego, leader->state, p);
   const double needed = forbidden_area(leader->state.speed_mps, ego.speed_mps, p.rho_s, p).value_or(0.0);
   if (gap >= needed + 2.0 * ego.speed_mps * 0.1 + 1.0) return kInf;  // comfortably outside: no limit
-  if (gap < needed) return -p.a_max_brake_mps2;                        // inside the forbidden area: brake hard
+  if (gap < needed) return -p.a_max_brake_mps2;                      // inside the forbidden area: brake hard
   // Close to the boundary: do not close in faster than the leader.
   return std::min(p.a_max_accel_mps2, kSpeed * (leader->state.speed_mps - ego.speed_mps)) - 0.5;
 }
@@ -72,10 +72,9 @@ double adjustment_acceleration(const VehicleState& ego, LaneIndex origin, LaneIn
             [](const Perceived* a, const Perceived* b) { return a->state.position_m > b->state.position_m; });
 
   const Neighbours own = find_neighbours(ego, origin, origin, perceived, p.search_horizon_m);
-  const double l1_limit_position =
-      own.l1 ? own.l1->state.position_m - p.vehicle_length_m -
-                   forbidden_l1(ego.speed_mps, own.l1->state.speed_mps, p).value_or(0.0)
-             : kInf;
+  const double l1_limit_position = own.l1 ? own.l1->state.position_m - p.vehicle_length_m -
+                                                forbidden_l1(ego.speed_mps, own.l1->state.speed_mps, p).value_or(0.0)
+                                          : kInf;
 
   double lane_speed = ego.speed_mps;
   if (!lane.empty()) {

@@ -55,8 +55,7 @@ Vehicle& Vehicle::operator=(Vehicle&&) noexcept = default;
 
 double Vehicle::driving_acceleration(Time now, const Perception& perceived) {
   const Params& p = params_;
-  double a = std::clamp(0.8 * (setup_.desired_speed_mps - state_.speed_mps), -p.comfort_brake_mps2,
-                        p.a_max_accel_mps2);
+  double a = std::clamp(0.8 * (setup_.desired_speed_mps - state_.speed_mps), -p.comfort_brake_mps2, p.a_max_accel_mps2);
   if (shown_answer_ && now < shown_until_ && (!fault_ || fault_->shows_silent_answers())) {
     a = *shown_answer_ == Answer::silent_reject ? kSilentRejectAccel : std::min(a, kSilentConsentAccel);
   }
@@ -101,7 +100,7 @@ void Vehicle::answer_requests(Time now, const Perception& perceived, const std::
 }
 
 double Vehicle::merging_acceleration(Time now, Duration dt, const Perception& perceived,
-                                    const std::vector<Message>& inbox, std::vector<Message>& outbox) {
+                                     const std::vector<Message>& inbox, std::vector<Message>& outbox) {
   StrategyInput in;
   in.now = now;
   in.dt_s = to_seconds(dt);

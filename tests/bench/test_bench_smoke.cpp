@@ -55,9 +55,8 @@ TEST(BenchSmoke, LatencyPrintsEveryFieldAndLeavesNoProcess) {
   ASSERT_EQ(status, 0) << out;
   const nlohmann::json j = nlohmann::json::parse(out, nullptr, false);
   ASSERT_TRUE(j.is_object()) << out;
-  for (const char* field : {"vendor", "samples", "raw_p50_us", "raw_p99_us", "negotiation_p50_us",
-                            "negotiation_p90_us", "negotiation_p99_us", "negotiation_max_us", "ratio_p50",
-                            "ratio_p99"}) {
+  for (const char* field : {"vendor", "samples", "raw_p50_us", "raw_p99_us", "negotiation_p50_us", "negotiation_p90_us",
+                            "negotiation_p99_us", "negotiation_max_us", "ratio_p50", "ratio_p99"}) {
     EXPECT_TRUE(j.contains(field)) << field << " missing in " << out;
   }
   EXPECT_EQ(j.value("vendor", ""), vendor);

@@ -7,9 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <condition_variable>
+#include <iostream>
 #include <map>
 #include <mutex>
-#include <iostream>
 #include <sstream>
 #include <thread>
 
@@ -95,8 +95,10 @@ Verdict play(const std::string& name, FaultSetup fault = {}) {
   kit_config.participant_name = "row-conform";
   transport::BackendConfig iut_config;
   iut_config.participant_name = peer;
-  auto kit_t = std::move(std::get<std::unique_ptr<transport::Transport>>(transport::Transport::open("inproc", kit_config, bus)));
-  auto iut_t = std::move(std::get<std::unique_ptr<transport::Transport>>(transport::Transport::open("inproc", iut_config, bus)));
+  auto kit_t =
+      std::move(std::get<std::unique_ptr<transport::Transport>>(transport::Transport::open("inproc", kit_config, bus)));
+  auto iut_t =
+      std::move(std::get<std::unique_ptr<transport::Transport>>(transport::Transport::open("inproc", iut_config, bus)));
 
   SharedManualClock clock(2);
   std::atomic<bool> stop{false};
@@ -171,9 +173,12 @@ TEST(Junit, FailuresAndInconclusiveCasesAreMarkedAndEscaped) {
   const std::string xml = out.str();
   EXPECT_NE(xml.find("tests=\"3\" failures=\"1\" errors=\"0\" skipped=\"1\""), std::string::npos) << xml;
   EXPECT_NE(xml.find("<testcase classname=\"row.conform.responder\" name=\"responder.a\" time=\"0.000\"/>"),
-            std::string::npos) << xml;
+            std::string::npos)
+      << xml;
   EXPECT_NE(xml.find("<failure message=\"FAIL responder.b: MergeResponse.decision at 4.20 s: expected consent, got "
-                     "reject &lt;busy&gt; &amp; &quot;more&quot;\""), std::string::npos) << xml;
+                     "reject &lt;busy&gt; &amp; &quot;more&quot;\""),
+            std::string::npos)
+      << xml;
   EXPECT_NE(xml.find("<skipped message=\"f2 rejected\"/>"), std::string::npos) << xml;
 }
 
@@ -191,12 +196,11 @@ std::vector<std::string> all_names() {
   return out;
 }
 
-INSTANTIATE_TEST_SUITE_P(Catalogue, AgainstOwnVehicle, ::testing::ValuesIn(all_names()),
-                         [](const auto& p) {
-                           std::string n = p.param;
-                           std::replace(n.begin(), n.end(), '.', '_');
-                           return n;
-                         });
+INSTANTIATE_TEST_SUITE_P(Catalogue, AgainstOwnVehicle, ::testing::ValuesIn(all_names()), [](const auto& p) {
+  std::string n = p.param;
+  std::replace(n.begin(), n.end(), '.', '_');
+  return n;
+});
 
 void expect_failure(const Verdict& v, const std::string& text) {
   std::cout << v.line() << '\n';
@@ -205,8 +209,7 @@ void expect_failure(const Verdict& v, const std::string& text) {
 }
 
 TEST(AgainstFaults, LateAnswersMissTheWindow) {
-  expect_failure(play("responder.answers_within_window", fault(FaultKind::late_answers)),
-                 "MergeResponse.sent_at_ns");
+  expect_failure(play("responder.answers_within_window", fault(FaultKind::late_answers)), "MergeResponse.sent_at_ns");
 }
 
 TEST(AgainstFaults, ContradictoryAnswersDifferFromTheFirst) {
@@ -252,7 +255,8 @@ struct KitAndIut {
   std::unique_ptr<transport::Transport> open(const std::string& name) {
     transport::BackendConfig config;
     config.participant_name = name;
-    return std::move(std::get<std::unique_ptr<transport::Transport>>(transport::Transport::open("inproc", config, bus)));
+    return std::move(
+        std::get<std::unique_ptr<transport::Transport>>(transport::Transport::open("inproc", config, bus)));
   }
 };
 
@@ -283,9 +287,9 @@ TEST(Join, AnIutStartedWithJoinReportsReadyAndStartsOnTheKitsTickZero) {
   EXPECT_TRUE(joined);
   EXPECT_TRUE(started);
   EXPECT_EQ(iut_exit, fleet::VehicleExit::ok) << why;  // it heard tick 0
-  ASSERT_TRUE(kit.peer_state().has_value());            // its initial state, heard during the join
+  ASSERT_TRUE(kit.peer_state().has_value());           // its initial state, heard during the join
   EXPECT_EQ(kit.peer_state()->stamp, Time{0});
-  EXPECT_LT(clock.now(), std::chrono::seconds{30});     // run time restarted at tick 0
+  EXPECT_LT(clock.now(), std::chrono::seconds{30});  // run time restarted at tick 0
 }
 
 TEST(Join, WithoutAReadyReportTheKitGivesUpAtItsBoundAndWritesNoTick) {

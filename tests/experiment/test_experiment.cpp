@@ -136,8 +136,8 @@ TEST(Statistics, SuccessRateAtTheBudgetBoundary) {
 TEST(Report, CsvRoundTrip) {
   std::vector<Fig9Row> rows{{"rss", 0, 1200, 10, 123.456, 7.891, 0.1}, {"new", 0.25, 200, 10, 30.5, 1.0, 0}};
   const std::string text = to_csv(rows);
-  EXPECT_EQ(text, std::string(fig9_header) +
-                      "\nrss,0,1200,10,123.456,7.891,0.1000\nnew,0.25,200,10,30.500,1.000,0.0000\n");
+  EXPECT_EQ(text,
+            std::string(fig9_header) + "\nrss,0,1200,10,123.456,7.891,0.1000\nnew,0.25,200,10,30.500,1.000,0.0000\n");
   const auto parsed = std::get<std::vector<Fig9Row>>(parse_fig9_csv(text));
   ASSERT_EQ(parsed.size(), 2U);
   EXPECT_EQ(parsed[1].strategy, "new");
@@ -154,8 +154,10 @@ TEST(Report, CsvRoundTrip) {
 
 TEST(Report, ComparisonFindsTheRssCrossing) {
   // RSS 100 s at 1100, 140 s at 1200 veh/h: 120 s at 1150 veh/h.
-  std::vector<Fig9Row> fig9{{"rss", 0, 1000, 10, 80, 1, 0}, {"rss", 0, 1100, 10, 100, 1, 0},
-                            {"rss", 0, 1200, 10, 140, 1, 0}, {"new", 0.25, 1200, 10, 50, 1, 0}};
+  std::vector<Fig9Row> fig9{{"rss", 0, 1000, 10, 80, 1, 0},
+                            {"rss", 0, 1100, 10, 100, 1, 0},
+                            {"rss", 0, 1200, 10, 140, 1, 0},
+                            {"new", 0.25, 1200, 10, 50, 1, 0}};
   const std::string md = comparison_markdown(fig9, {});
   EXPECT_NE(md.find("about 1150 veh/h"), std::string::npos) << md;
   EXPECT_NE(md.find("p = 0.25: 50.0 s"), std::string::npos) << md;
@@ -164,8 +166,10 @@ TEST(Report, ComparisonFindsTheRssCrossing) {
 
 TEST(Table2, SharesOfTheTrialsThatMergedAndNoMergeApart) {
   using sim::FailureState;
-  const std::vector<FailureOutcome> o{{FailureState::completed, 10}, {FailureState::completed, 11},
-                                      {FailureState::returned, 12},  {FailureState::collision, 13},
+  const std::vector<FailureOutcome> o{{FailureState::completed, 10},
+                                      {FailureState::completed, 11},
+                                      {FailureState::returned, 12},
+                                      {FailureState::collision, 13},
                                       {FailureState::no_merge, 300}};
   const Table2Row r = table2_row("new", 600, o);
   EXPECT_EQ(r.trials, 5U);
@@ -180,8 +184,9 @@ TEST(Table2, SharesOfTheTrialsThatMergedAndNoMergeApart) {
 TEST(Table2, CsvRoundTripAndComparisonBesideThePaper) {
   const std::vector<Table2Row> rows{{"new", 600, 100, 0.9, 0.1, 0.0, 2}, {"rss", 1200, 100, 0.5, 0.49, 0.01, 40}};
   const std::string text = to_csv(rows);
-  EXPECT_EQ(text, std::string(table2_header) + "\nnew,600,100,0.9000,0.1000,0.0000,2\nrss,1200,100,0.5000,0.4900,"
-                                               "0.0100,40\n");
+  EXPECT_EQ(text, std::string(table2_header) +
+                      "\nnew,600,100,0.9000,0.1000,0.0000,2\nrss,1200,100,0.5000,0.4900,"
+                      "0.0100,40\n");
   const auto parsed = std::get<std::vector<Table2Row>>(parse_table2_csv(text));
   ASSERT_EQ(parsed.size(), 2U);
   EXPECT_EQ(parsed[1].no_merge, 40U);
@@ -279,7 +284,8 @@ TEST(TrialScenario, PlacesEveryVehicleWithItsSeed) {
   const auto vehicles = sim::merge_trial_vehicles(s, 99);
   const std::string text = trial_scenario_text(s, 99, "t");
   std::size_t placed = 0;
-  for (std::size_t at = text.find("vehicles {"); at != std::string::npos; at = text.find("vehicles {", at + 1)) ++placed;
+  for (std::size_t at = text.find("vehicles {"); at != std::string::npos; at = text.find("vehicles {", at + 1))
+    ++placed;
   EXPECT_EQ(placed, vehicles.size());
   EXPECT_NE(text.find("seed: " + std::to_string(vehicles.back().seed) + " }"), std::string::npos);
   EXPECT_NE(text.find("consent_probability: 0.25"), std::string::npos);

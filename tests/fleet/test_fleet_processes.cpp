@@ -7,10 +7,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <fcntl.h>
 #include <algorithm>
 #include <chrono>
 #include <cstring>
-#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -61,8 +61,8 @@ std::string cmdline(pid_t pid) {
 // A `row fleet` run whose output goes to a file. Killed by pid and reaped if the test ends early.
 class Fleet {
  public:
-  explicit Fleet(std::vector<std::string> args) : out_path_("/tmp/row-fleet-test-" + std::to_string(::getpid()) + "-" +
-                                                            std::to_string(counter_++) + ".txt") {
+  explicit Fleet(std::vector<std::string> args)
+      : out_path_("/tmp/row-fleet-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter_++) + ".txt") {
     std::vector<std::string> argv{g_options.row, "fleet", "--quiet", "--domain=" + std::to_string(g_options.domain),
                                   "--startup-bound=" + std::to_string(kJoinBound.count())};
     argv.insert(argv.end(), args.begin(), args.end());
@@ -301,8 +301,8 @@ std::vector<std::string> open_files(pid_t pid) {
 // Issue 18: a vehicle gets its standard streams from the fleet and nothing else: none of the fleet's DDS sockets,
 // pipes or files (the trace) is open in a vehicle process. A socket or pipe inherited across exec keeps its inode.
 TEST(FleetProcesses, VehiclesHoldNoDescriptorOfTheFleet) {
-  Fleet fleet({"--vendor=" + g_options.vendor, "--until=600", "--trace=/tmp/row-fd-test-" +
-                                                               std::to_string(::getpid()) + ".trace"});
+  Fleet fleet({"--vendor=" + g_options.vendor, "--until=600",
+               "--trace=/tmp/row-fd-test-" + std::to_string(::getpid()) + ".trace"});
   ASSERT_GT(fleet.pid(), 0);
   const auto kids = fleet.await_vehicles(21, kStartBound);
   ASSERT_EQ(kids.size(), 21U);
@@ -434,8 +434,8 @@ TEST(FleetLifecycle, AKilledLockstepFleetTakesItsVehiclesAndLeavesItsTrace) {
 }
 
 TEST(FleetLifecycle, AKilledRealTimeFleetTakesItsVehiclesAndLeavesItsTrace) {
-  kill_the_fleet({g_options.scenarios + "/fig2-realtime.textproto", "--vendor=" + g_options.vendor, "--until=300"},
-                 21, "realtime");
+  kill_the_fleet({g_options.scenarios + "/fig2-realtime.textproto", "--vendor=" + g_options.vendor, "--until=300"}, 21,
+                 "realtime");
 }
 
 // Real time has no step reports: a vehicle stopped with SIGSTOP is lost once its states have been missing for the
@@ -478,7 +478,8 @@ void expect_refused(Fleet& fleet, const char* which) {
   const std::string out = fleet.output();
   EXPECT_EQ(code, 2) << which << ":\n" << out;
   EXPECT_NE(out.find("domain " + std::to_string(g_options.domain) + " is shared with another run"), std::string::npos)
-      << which << ":\n" << out;
+      << which << ":\n"
+      << out;
   EXPECT_EQ(out.find("Run: completed"), std::string::npos) << which << ":\n" << out;
 }
 

@@ -63,8 +63,8 @@ TEST(StepInbox, CountsPerStepAndKeepsACopyOnce) {
 
 TEST(StepInbox, TakeReturnsOneCanonicalOrderWhateverTheArrivalOrder) {
   StepInbox first(kStep), second(kStep);
-  const std::vector<Message> messages{state("b", milliseconds{100}), request("z", Time{0}), state("a", milliseconds{100}),
-                                      request("a", Time{0})};
+  const std::vector<Message> messages{state("b", milliseconds{100}), request("z", Time{0}),
+                                      state("a", milliseconds{100}), request("a", Time{0})};
   for (const auto& m : messages) first.add(m);
   for (auto it = messages.rbegin(); it != messages.rend(); ++it) second.add(*it);
   const auto a = first.take(0);

@@ -6,8 +6,8 @@
 //   L1                               [ego ->]
 #include <gtest/gtest.h>
 
-#include "row/model/areas.hpp"
 #include "row/fleet/run_judge.hpp"
+#include "row/model/areas.hpp"
 
 namespace row::fleet {
 namespace {
@@ -213,7 +213,7 @@ TEST(RunJudge, AVehicleThatStartsLateStepsOnFromItsInitialState) {
   RunJudge judge(plan);
   judge.add_step(-1, {state("ego", 1, 0.0, -1), state("t4", 2, -60.0, -1)});
   VehicleState first = state("t4", 2, -60.0, 0);  // x = -58 m: one step on
-  first.stamp = step_time(23, plan.step);          // the end of step 22
+  first.stamp = step_time(23, plan.step);         // the end of step 22
   judge.add_step(22, {first});
   EXPECT_TRUE(judge.contradicted_states().empty());
   VehicleState far = state("t4", 2, -60.0, 22);  // a state where 2.3 s of motion would put it, after the one above

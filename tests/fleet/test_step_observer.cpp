@@ -8,9 +8,9 @@
 // the referee saw two t4 one step apart. One that comes before the drop made a step look complete early.
 #include <gtest/gtest.h>
 
-#include "row/vehicle/referee.hpp"
 #include "row/fleet/clock_master.hpp"
 #include "row/fleet/step_observer.hpp"
+#include "row/vehicle/referee.hpp"
 
 namespace row::fleet {
 namespace {
@@ -65,16 +65,20 @@ class StepObserverTest : public ::testing::Test {
 TEST_F(StepObserverTest, WithoutTheDropALateSampleOfADroppedVehicleComesOutBesideItsNewerOne) {
   // What the fleet did before StepObserver::drop: the cause of "t4 ran into t4".
   start({"a", "b", "t4"});
-  step_of("a", 0, 0.0); step_of("b", 0, 50.0); step_of("t4", 0, 100.0);
+  step_of("a", 0, 0.0);
+  step_of("b", 0, 50.0);
+  step_of("t4", 0, 100.0);
   release();
   ASSERT_TRUE(master_.due());
-  step_of("a", 1, 0.0); step_of("b", 1, 50.0);  // t4 is slow: no report of step 1 within the loss bound
+  step_of("a", 1, 0.0);
+  step_of("b", 1, 50.0);  // t4 is slow: no report of step 1 within the loss bound
   master_.drop("t4");
   release();
   ASSERT_EQ(released_.back().first, 1);
   observer_.add(state("t4", 1, 100.0));  // it was only slow: its step 1 comes late, and it goes on
   ASSERT_TRUE(master_.due());
-  step_of("a", 2, 0.0); step_of("b", 2, 50.0);
+  step_of("a", 2, 0.0);
+  step_of("b", 2, 50.0);
   observer_.add(state("t4", 2, 100.0));
   release();
   ASSERT_EQ(released_.back().first, 2);
@@ -89,19 +93,23 @@ TEST_F(StepObserverTest, WithoutTheDropALateSampleOfADroppedVehicleComesOutBesid
 
 TEST_F(StepObserverTest, ADroppedVehiclesSamplesFromItsDropStepOnAreNoPartOfTheRun) {
   start({"a", "b", "t4"});
-  step_of("a", 0, 0.0); step_of("b", 0, 50.0); step_of("t4", 0, 100.0);
+  step_of("a", 0, 0.0);
+  step_of("b", 0, 50.0);
+  step_of("t4", 0, 100.0);
   release();
   ASSERT_TRUE(master_.due());
-  step_of("a", 1, 0.0); step_of("b", 1, 50.0);
+  step_of("a", 1, 0.0);
+  step_of("b", 1, 50.0);
   master_.drop("t4");
   observer_.drop("t4", 1);
   release();
   observer_.add(state("t4", 1, 100.0));  // late
   ASSERT_TRUE(master_.due());
-  step_of("a", 2, 0.0); step_of("b", 2, 50.0);
+  step_of("a", 2, 0.0);
+  step_of("b", 2, 50.0);
   observer_.add(state("t4", 2, 100.0));  // still running
   release();
-  ASSERT_EQ(released_.size(), 4U);  // steps -1, 0, 1, 2
+  ASSERT_EQ(released_.size(), 4U);    // steps -1, 0, 1, 2
   EXPECT_EQ(states_of("t4", 1), 1U);  // step 0: it was in the run
   EXPECT_EQ(states_of("t4", 2), 0U);
   EXPECT_EQ(states_of("t4", 3), 0U);
@@ -111,16 +119,18 @@ TEST_F(StepObserverTest, ADroppedVehiclesSamplesFromItsDropStepOnAreNoPartOfTheR
 
 TEST_F(StepObserverTest, ASampleOfADroppedVehicleHeldAtTheDropNoLongerCompletesAStep) {
   start({"a", "b", "t4"});
-  step_of("a", 0, 0.0); step_of("b", 0, 50.0); step_of("t4", 0, 100.0);
+  step_of("a", 0, 0.0);
+  step_of("b", 0, 50.0);
+  step_of("t4", 0, 100.0);
   release();
   ASSERT_TRUE(master_.due());
   step_of("a", 1, 0.0);
   observer_.add(state("t4", 1, 100.0));  // t4's state came, its report did not
-  master_.on_report({"b", 2, 1});         // b's report came before its state
-  master_.drop("t4");                     // the step's total: a's 1 + b's 1
+  master_.on_report({"b", 2, 1});        // b's report came before its state
+  master_.drop("t4");                    // the step's total: a's 1 + b's 1
   observer_.drop("t4", 1);
   release();
-  EXPECT_EQ(released_.back().first, 0);   // t4's sample does not stand in for b's
+  EXPECT_EQ(released_.back().first, 0);  // t4's sample does not stand in for b's
   observer_.add(state("b", 1, 50.0));
   release();
   ASSERT_EQ(released_.back().first, 1);
@@ -132,7 +142,8 @@ TEST_F(StepObserverTest, DropIsIdempotentAndKeepsTheEarlierStep) {
   start({"a", "b", "t4"});
   observer_.drop("t4", 0);
   observer_.drop("t4", 5);  // later: changes nothing
-  step_of("a", 0, 0.0); step_of("b", 0, 50.0);
+  step_of("a", 0, 0.0);
+  step_of("b", 0, 50.0);
   observer_.add(state("t4", 0, 100.0));
   master_.drop("t4");
   release();

@@ -72,10 +72,10 @@ class FuzzInput {
 
 /// A property of the code under test that must hold for every input: on failure, say which and abort (libFuzzer
 /// then saves the input as a crash).
-#define ROW_FUZZ_CHECK(cond)                                                                   \
-  do {                                                                                         \
-    if (!(cond)) {                                                                             \
-      std::fprintf(stderr, "%s:%d: fuzz property failed: %s\n", __FILE__, __LINE__, #cond);    \
-      std::abort();                                                                            \
-    }                                                                                          \
+#define ROW_FUZZ_CHECK(cond)                                                                \
+  do {                                                                                      \
+    if (!(cond)) {                                                                          \
+      std::fprintf(stderr, "%s:%d: fuzz property failed: %s\n", __FILE__, __LINE__, #cond); \
+      std::abort();                                                                         \
+    }                                                                                       \
   } while (0)

@@ -12,8 +12,8 @@
 #include <variant>
 
 #include "fuzz_input.hpp"
-#include "row/scenario/scenario.hpp"
 #include "row/protocol/validation.hpp"
+#include "row/scenario/scenario.hpp"
 
 namespace {
 

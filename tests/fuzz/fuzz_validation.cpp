@@ -17,10 +17,10 @@
 #include <variant>
 
 #include "fuzz_input.hpp"
-#include "sample_fields.hpp"
 #include "row/protocol/message_text.hpp"
-#include "row/trace/trace.hpp"
 #include "row/protocol/validation.hpp"
+#include "row/trace/trace.hpp"
+#include "sample_fields.hpp"
 
 namespace {
 
@@ -47,7 +47,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // Accepted: what the core may now assume.
   ROW_FUZZ_CHECK(topic_of(message) == row::Topic::clock_tick || row::valid_vehicle_id(sender_of(message)));
   if (const auto* s = std::get_if<row::VehicleState>(&message)) ROW_FUZZ_CHECK(finite_state(*s));
-  if (const auto* r = std::get_if<row::MergeRequest>(&message)) ROW_FUZZ_CHECK(std::isfinite(r->gap_m) && r->from != r->to);
+  if (const auto* r = std::get_if<row::MergeRequest>(&message))
+    ROW_FUZZ_CHECK(std::isfinite(r->gap_m) && r->from != r->to);
   ROW_FUZZ_CHECK(!row::to_text(message).empty());
   ROW_FUZZ_CHECK(!row::canonical_less(message, message));
 

@@ -2,7 +2,8 @@
 // samples of each recorded topic in TRACE (states, intents, requests, responses, statuses), each as received 1 ms
 // after it was sent, plus the clock ticks and step reports of the trace's first two steps (which traces do not
 // record), in the form of sample_fields.hpp. The committed corpus came from
-//   make_validation_corpus tests/fuzz/corpus/trace/make_trace-seed3-cap3s-request-reject.trace tests/fuzz/corpus/validation
+//   make_validation_corpus tests/fuzz/corpus/trace/make_trace-seed3-cap3s-request-reject.trace
+//   tests/fuzz/corpus/validation
 #include <array>
 #include <chrono>
 #include <fstream>

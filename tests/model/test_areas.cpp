@@ -18,8 +18,8 @@
 namespace row {
 namespace {
 
-constexpr double kTolerance = 1e-9;       ///< For hand-computed values (metres, m/s^2, seconds).
-constexpr double kHandTolerance = 1e-4;   ///< For values written with 4 decimals in a comment.
+constexpr double kTolerance = 1e-9;      ///< For hand-computed values (metres, m/s^2, seconds).
+constexpr double kHandTolerance = 1e-4;  ///< For values written with 4 decimals in a comment.
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -232,7 +232,8 @@ TEST(ForbiddenL1L2, GrowWithTheEgoSpeedAndShrinkWithTheLeaderSpeed) {
   }
 }
 
-// --- Eq 6: forbidden_f2 (f2 follows the ego with rho_human) -----------------------------------------------------------
+// --- Eq 6: forbidden_f2 (f2 follows the ego with rho_human)
+// -----------------------------------------------------------
 
 TEST(ForbiddenF2, HandValues) {
   const Params p;
@@ -296,7 +297,8 @@ TEST(ForbiddenF2, GrowsWithVf2AndShrinksWithVego) {
   }
 }
 
-// --- Eq 7: negotiable_boundary_f2, and N = Eq 7 - Eq 6 -----------------------------------------------------------------
+// --- Eq 7: negotiable_boundary_f2, and N = Eq 7 - Eq 6
+// -----------------------------------------------------------------
 
 TEST(NegotiableBoundaryF2, HandValues) {
   const Params p;

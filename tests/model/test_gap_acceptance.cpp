@@ -80,8 +80,7 @@ GapCase with_f2_gap(std::string name, double d, std::string direct, std::string 
   return GapCase{std::move(name), base_scene(d), std::move(direct), std::move(negotiated), kind};
 }
 
-GapCase changed(std::string name, void (*change)(GapScene&), std::string direct, std::string negotiated,
-                GapKind kind) {
+GapCase changed(std::string name, void (*change)(GapScene&), std::string direct, std::string negotiated, GapKind kind) {
   GapScene s = base_scene(60.0);  // inside f2's negotiable area: 29.5238 <= 60 <= 108.6667
   change(s);
   return GapCase{std::move(name), s, std::move(direct), std::move(negotiated), kind};
@@ -103,49 +102,62 @@ std::vector<GapCase> gap_cases() {
       with_f2_gap("f2_far", 500.0, "accepted", "f2_beyond_negotiable", GapKind::direct),
 
       // Rows 1 and 2: the leaders' forbidden areas.
-      changed("l1_exactly_F", [](GapScene& s) { s.l1->gap_m = f_leader(); }, "f2_negotiable", "accepted",
-              GapKind::negotiated),
-      changed("l1_just_below_F", [](GapScene& s) { s.l1->gap_m = below(f_leader()); }, "l1_forbidden,f2_negotiable",
-              "l1_forbidden", GapKind::none),
-      changed("l2_exactly_F", [](GapScene& s) { s.l2->gap_m = f_leader(); }, "f2_negotiable", "accepted",
-              GapKind::negotiated),
-      changed("l2_just_below_F", [](GapScene& s) { s.l2->gap_m = below(f_leader()); }, "l2_forbidden,f2_negotiable",
-              "l2_forbidden", GapKind::none),
+      changed(
+          "l1_exactly_F", [](GapScene& s) { s.l1->gap_m = f_leader(); }, "f2_negotiable", "accepted",
+          GapKind::negotiated),
+      changed(
+          "l1_just_below_F", [](GapScene& s) { s.l1->gap_m = below(f_leader()); }, "l1_forbidden,f2_negotiable",
+          "l1_forbidden", GapKind::none),
+      changed(
+          "l2_exactly_F", [](GapScene& s) { s.l2->gap_m = f_leader(); }, "f2_negotiable", "accepted",
+          GapKind::negotiated),
+      changed(
+          "l2_just_below_F", [](GapScene& s) { s.l2->gap_m = below(f_leader()); }, "l2_forbidden,f2_negotiable",
+          "l2_forbidden", GapKind::none),
       // A much faster leader owns no forbidden area ([.]^+ = 0): a touching gap of 0 m is still allowed.
-      changed("l2_much_faster_zero_gap",
-              [](GapScene& s) {
-                s.l2->speed_mps = 30.0;  // F(l2,ego) at 20,30 = [2 + 42.8571 - 75]^+ = 0
-                s.l2->gap_m = 0.0;
-              },
-              "f2_negotiable", "accepted", GapKind::negotiated),
-      changed("l2_much_faster_overlap",
-              [](GapScene& s) {
-                s.l2->speed_mps = 30.0;
-                s.l2->gap_m = -0.5;
-              },
-              "l2_forbidden,f2_negotiable", "l2_forbidden", GapKind::none),
+      changed(
+          "l2_much_faster_zero_gap",
+          [](GapScene& s) {
+            s.l2->speed_mps = 30.0;  // F(l2,ego) at 20,30 = [2 + 42.8571 - 75]^+ = 0
+            s.l2->gap_m = 0.0;
+          },
+          "f2_negotiable", "accepted", GapKind::negotiated),
+      changed(
+          "l2_much_faster_overlap",
+          [](GapScene& s) {
+            s.l2->speed_mps = 30.0;
+            s.l2->gap_m = -0.5;
+          },
+          "l2_forbidden,f2_negotiable", "l2_forbidden", GapKind::none),
 
       // Row 4: accelerations, tolerance 0 (the paper's a_f2 <= 0, a_l1 >= 0, a_l2 >= 0).
-      changed("f2_accel_zero", [](GapScene& s) { s.f2->accel_mps2 = 0.0; }, "f2_negotiable", "accepted",
-              GapKind::negotiated),
-      changed("f2_braking", [](GapScene& s) { s.f2->accel_mps2 = -3.0; }, "f2_negotiable", "accepted",
-              GapKind::negotiated),
-      changed("f2_accel_smallest_positive",
-              [](GapScene& s) { s.f2->accel_mps2 = std::numeric_limits<double>::denorm_min(); },
-              "f2_negotiable,f2_accelerating", "f2_accelerating", GapKind::none),
-      changed("f2_accelerating", [](GapScene& s) { s.f2->accel_mps2 = 0.5; }, "f2_negotiable,f2_accelerating",
-              "f2_accelerating", GapKind::none),
-      changed("l1_accel_zero", [](GapScene& s) { s.l1->accel_mps2 = 0.0; }, "f2_negotiable", "accepted",
-              GapKind::negotiated),
-      changed("l1_accelerating", [](GapScene& s) { s.l1->accel_mps2 = 1.0; }, "f2_negotiable", "accepted",
-              GapKind::negotiated),
-      changed("l1_braking_smallest",
-              [](GapScene& s) { s.l1->accel_mps2 = -std::numeric_limits<double>::denorm_min(); },
-              "f2_negotiable,l1_braking", "l1_braking", GapKind::none),
-      changed("l1_braking", [](GapScene& s) { s.l1->accel_mps2 = -0.5; }, "f2_negotiable,l1_braking", "l1_braking",
-              GapKind::none),
-      changed("l2_braking", [](GapScene& s) { s.l2->accel_mps2 = -0.5; }, "f2_negotiable,l2_braking", "l2_braking",
-              GapKind::none),
+      changed(
+          "f2_accel_zero", [](GapScene& s) { s.f2->accel_mps2 = 0.0; }, "f2_negotiable", "accepted",
+          GapKind::negotiated),
+      changed(
+          "f2_braking", [](GapScene& s) { s.f2->accel_mps2 = -3.0; }, "f2_negotiable", "accepted", GapKind::negotiated),
+      changed(
+          "f2_accel_smallest_positive",
+          [](GapScene& s) { s.f2->accel_mps2 = std::numeric_limits<double>::denorm_min(); },
+          "f2_negotiable,f2_accelerating", "f2_accelerating", GapKind::none),
+      changed(
+          "f2_accelerating", [](GapScene& s) { s.f2->accel_mps2 = 0.5; }, "f2_negotiable,f2_accelerating",
+          "f2_accelerating", GapKind::none),
+      changed(
+          "l1_accel_zero", [](GapScene& s) { s.l1->accel_mps2 = 0.0; }, "f2_negotiable", "accepted",
+          GapKind::negotiated),
+      changed(
+          "l1_accelerating", [](GapScene& s) { s.l1->accel_mps2 = 1.0; }, "f2_negotiable", "accepted",
+          GapKind::negotiated),
+      changed(
+          "l1_braking_smallest", [](GapScene& s) { s.l1->accel_mps2 = -std::numeric_limits<double>::denorm_min(); },
+          "f2_negotiable,l1_braking", "l1_braking", GapKind::none),
+      changed(
+          "l1_braking", [](GapScene& s) { s.l1->accel_mps2 = -0.5; }, "f2_negotiable,l1_braking", "l1_braking",
+          GapKind::none),
+      changed(
+          "l2_braking", [](GapScene& s) { s.l2->accel_mps2 = -0.5; }, "f2_negotiable,l2_braking", "l2_braking",
+          GapKind::none),
       // A direct gap with a braking leader is not direct any more, and not negotiated either.
       GapCase{"direct_gap_but_l2_braking",
               [] {
@@ -167,40 +179,50 @@ std::vector<GapCase> gap_cases() {
               "l1_forbidden,l2_forbidden,f2_forbidden,f2_accelerating,l1_braking,l2_braking", GapKind::none},
 
       // Absent neighbours satisfy their conditions; without f2 there is nobody to negotiate with.
-      changed("no_l1", [](GapScene& s) { s.l1.reset(); }, "f2_negotiable", "accepted", GapKind::negotiated),
-      changed("no_l2", [](GapScene& s) { s.l2.reset(); }, "f2_negotiable", "accepted", GapKind::negotiated),
-      changed("no_f2", [](GapScene& s) { s.f2.reset(); }, "accepted", "f2_beyond_negotiable", GapKind::direct),
+      changed(
+          "no_l1", [](GapScene& s) { s.l1.reset(); }, "f2_negotiable", "accepted", GapKind::negotiated),
+      changed(
+          "no_l2", [](GapScene& s) { s.l2.reset(); }, "f2_negotiable", "accepted", GapKind::negotiated),
+      changed(
+          "no_f2", [](GapScene& s) { s.f2.reset(); }, "accepted", "f2_beyond_negotiable", GapKind::direct),
       GapCase{"empty_road", GapScene{20.0, std::nullopt, std::nullopt, std::nullopt}, "accepted",
               "f2_beyond_negotiable", GapKind::direct},
-      changed("no_f2_l1_too_close",
-              [](GapScene& s) {
-                s.f2.reset();
-                s.l1->gap_m = 5.0;
-              },
-              "l1_forbidden", "l1_forbidden,f2_beyond_negotiable", GapKind::none),
+      changed(
+          "no_f2_l1_too_close",
+          [](GapScene& s) {
+            s.f2.reset();
+            s.l1->gap_m = 5.0;
+          },
+          "l1_forbidden", "l1_forbidden,f2_beyond_negotiable", GapKind::none),
 
       // Speeds: the ends of [0, v_max] are valid, anything outside is invalid_speed and nothing else.
-      changed("ego_at_rest", [](GapScene& s) { s.v_ego_mps = 0.0; },
-              // F(f2,ego) at 0,20 = 20 + 42.8571 - 0 = 62.8571 > 60: inside the forbidden area
-              "f2_negotiable", "f2_forbidden", GapKind::none),
-      changed("ego_at_v_max", [](GapScene& s) { s.v_ego_mps = 30.0; },
-              // F(f2,ego) at 30,20 = [20 + 42.8571 - 75]^+ = 0; F+N = [142 - 75]^+ = 67 > 60; F(l,ego) at 30,20 =
-              // 3 + 75 - 33.3333 = 44.6667 < 100
-              "f2_negotiable", "accepted", GapKind::negotiated),
-      changed("ego_negative", [](GapScene& s) { s.v_ego_mps = -1.0; }, "invalid_speed", "invalid_speed",
-              GapKind::none),
-      changed("ego_nan", [](GapScene& s) { s.v_ego_mps = kNaN; }, "invalid_speed", "invalid_speed", GapKind::none),
-      changed("ego_inf", [](GapScene& s) { s.v_ego_mps = kInf; }, "invalid_speed", "invalid_speed", GapKind::none),
-      changed("ego_above_v_max", [](GapScene& s) { s.v_ego_mps = above(30.0); }, "invalid_speed", "invalid_speed",
-              GapKind::none),
-      changed("l1_nan", [](GapScene& s) { s.l1->speed_mps = kNaN; }, "invalid_speed", "invalid_speed",
-              GapKind::none),
-      changed("l2_inf", [](GapScene& s) { s.l2->speed_mps = kInf; }, "invalid_speed", "invalid_speed",
-              GapKind::none),
-      changed("f2_above_v_max", [](GapScene& s) { s.f2->speed_mps = 31.0; }, "invalid_speed", "invalid_speed",
-              GapKind::none),
-      changed("f2_negative", [](GapScene& s) { s.f2->speed_mps = -0.5; }, "invalid_speed", "invalid_speed",
-              GapKind::none),
+      changed(
+          "ego_at_rest", [](GapScene& s) { s.v_ego_mps = 0.0; },
+          // F(f2,ego) at 0,20 = 20 + 42.8571 - 0 = 62.8571 > 60: inside the forbidden area
+          "f2_negotiable", "f2_forbidden", GapKind::none),
+      changed(
+          "ego_at_v_max", [](GapScene& s) { s.v_ego_mps = 30.0; },
+          // F(f2,ego) at 30,20 = [20 + 42.8571 - 75]^+ = 0; F+N = [142 - 75]^+ = 67 > 60; F(l,ego) at 30,20 =
+          // 3 + 75 - 33.3333 = 44.6667 < 100
+          "f2_negotiable", "accepted", GapKind::negotiated),
+      changed(
+          "ego_negative", [](GapScene& s) { s.v_ego_mps = -1.0; }, "invalid_speed", "invalid_speed", GapKind::none),
+      changed(
+          "ego_nan", [](GapScene& s) { s.v_ego_mps = kNaN; }, "invalid_speed", "invalid_speed", GapKind::none),
+      changed(
+          "ego_inf", [](GapScene& s) { s.v_ego_mps = kInf; }, "invalid_speed", "invalid_speed", GapKind::none),
+      changed(
+          "ego_above_v_max", [](GapScene& s) { s.v_ego_mps = above(30.0); }, "invalid_speed", "invalid_speed",
+          GapKind::none),
+      changed(
+          "l1_nan", [](GapScene& s) { s.l1->speed_mps = kNaN; }, "invalid_speed", "invalid_speed", GapKind::none),
+      changed(
+          "l2_inf", [](GapScene& s) { s.l2->speed_mps = kInf; }, "invalid_speed", "invalid_speed", GapKind::none),
+      changed(
+          "f2_above_v_max", [](GapScene& s) { s.f2->speed_mps = 31.0; }, "invalid_speed", "invalid_speed",
+          GapKind::none),
+      changed(
+          "f2_negative", [](GapScene& s) { s.f2->speed_mps = -0.5; }, "invalid_speed", "invalid_speed", GapKind::none),
   };
 
   // With a tolerance the boundaries move to +-tolerance, still with "strictly beyond fails".
@@ -212,16 +234,21 @@ std::vector<GapCase> gap_cases() {
     c.params = tolerant;
     return c;
   };
-  cases.push_back(tolerant_case("tol_f2_accel_at_tolerance", [](GapScene& s) { s.f2->accel_mps2 = 0.2; },
-                                "f2_negotiable", "accepted", GapKind::negotiated));
-  cases.push_back(tolerant_case("tol_f2_accel_above_tolerance", [](GapScene& s) { s.f2->accel_mps2 = above(0.2); },
-                                "f2_negotiable,f2_accelerating", "f2_accelerating", GapKind::none));
-  cases.push_back(tolerant_case("tol_l1_brake_at_tolerance", [](GapScene& s) { s.l1->accel_mps2 = -0.2; },
-                                "f2_negotiable", "accepted", GapKind::negotiated));
-  cases.push_back(tolerant_case("tol_l1_brake_beyond_tolerance", [](GapScene& s) { s.l1->accel_mps2 = below(-0.2); },
-                                "f2_negotiable,l1_braking", "l1_braking", GapKind::none));
-  cases.push_back(tolerant_case("tol_l2_brake_beyond_tolerance", [](GapScene& s) { s.l2->accel_mps2 = -0.3; },
-                                "f2_negotiable,l2_braking", "l2_braking", GapKind::none));
+  cases.push_back(tolerant_case(
+      "tol_f2_accel_at_tolerance", [](GapScene& s) { s.f2->accel_mps2 = 0.2; }, "f2_negotiable", "accepted",
+      GapKind::negotiated));
+  cases.push_back(tolerant_case(
+      "tol_f2_accel_above_tolerance", [](GapScene& s) { s.f2->accel_mps2 = above(0.2); },
+      "f2_negotiable,f2_accelerating", "f2_accelerating", GapKind::none));
+  cases.push_back(tolerant_case(
+      "tol_l1_brake_at_tolerance", [](GapScene& s) { s.l1->accel_mps2 = -0.2; }, "f2_negotiable", "accepted",
+      GapKind::negotiated));
+  cases.push_back(tolerant_case(
+      "tol_l1_brake_beyond_tolerance", [](GapScene& s) { s.l1->accel_mps2 = below(-0.2); }, "f2_negotiable,l1_braking",
+      "l1_braking", GapKind::none));
+  cases.push_back(tolerant_case(
+      "tol_l2_brake_beyond_tolerance", [](GapScene& s) { s.l2->accel_mps2 = -0.3; }, "f2_negotiable,l2_braking",
+      "l2_braking", GapKind::none));
   return cases;
 }
 
@@ -249,7 +276,8 @@ TEST_P(GapAcceptance, ClassifyGap) {
 INSTANTIATE_TEST_SUITE_P(Cases, GapAcceptance, ::testing::ValuesIn(gap_cases()),
                          [](const ::testing::TestParamInfo<GapCase>& case_info) { return case_info.param.name; });
 
-// --- Table: the RSS rule -----------------------------------------------------------------------------------------------
+// --- Table: the RSS rule
+// -----------------------------------------------------------------------------------------------
 
 struct RssCase {
   std::string name;
@@ -265,41 +293,55 @@ RssCase rss_case(std::string name, void (*change)(GapScene&), std::string verdic
 
 std::vector<RssCase> rss_cases() {
   return {
-      rss_case("base", [](GapScene&) {}, "accepted"),
-      rss_case("f2_exactly_rss_rear", [](GapScene& s) { s.f2->gap_m = *rss_rear(20.0, 20.0, kParams); }, "accepted"),
-      rss_case("f2_just_below_rss_rear", [](GapScene& s) { s.f2->gap_m = below(*rss_rear(20.0, 20.0, kParams)); },
-               "rss_rear_f2"),
-      rss_case("l1_exactly_rss_front", [](GapScene& s) { s.l1->gap_m = rss_front_20(); }, "accepted"),
-      rss_case("l1_just_below_rss_front", [](GapScene& s) { s.l1->gap_m = below(rss_front_20()); }, "rss_front_l1"),
-      rss_case("l2_exactly_rss_front", [](GapScene& s) { s.l2->gap_m = rss_front_20(); }, "accepted"),
-      rss_case("l2_just_below_rss_front", [](GapScene& s) { s.l2->gap_m = below(rss_front_20()); }, "rss_front_l2"),
+      rss_case(
+          "base", [](GapScene&) {}, "accepted"),
+      rss_case(
+          "f2_exactly_rss_rear", [](GapScene& s) { s.f2->gap_m = *rss_rear(20.0, 20.0, kParams); }, "accepted"),
+      rss_case(
+          "f2_just_below_rss_rear", [](GapScene& s) { s.f2->gap_m = below(*rss_rear(20.0, 20.0, kParams)); },
+          "rss_rear_f2"),
+      rss_case(
+          "l1_exactly_rss_front", [](GapScene& s) { s.l1->gap_m = rss_front_20(); }, "accepted"),
+      rss_case(
+          "l1_just_below_rss_front", [](GapScene& s) { s.l1->gap_m = below(rss_front_20()); }, "rss_front_l1"),
+      rss_case(
+          "l2_exactly_rss_front", [](GapScene& s) { s.l2->gap_m = rss_front_20(); }, "accepted"),
+      rss_case(
+          "l2_just_below_rss_front", [](GapScene& s) { s.l2->gap_m = below(rss_front_20()); }, "rss_front_l2"),
       // RSS is stricter than Eq 5 towards a leader: at d = F(l2,ego) = 11.5238 < 70.6867 it refuses.
-      rss_case("l2_at_forbidden_area", [](GapScene& s) { s.l2->gap_m = f_leader(); }, "rss_front_l2"),
+      rss_case(
+          "l2_at_forbidden_area", [](GapScene& s) { s.l2->gap_m = f_leader(); }, "rss_front_l2"),
       // RSS has no acceleration conditions.
-      rss_case("accelerations_ignored",
-               [](GapScene& s) {
-                 s.f2->accel_mps2 = 2.0;
-                 s.l1->accel_mps2 = -6.0;
-                 s.l2->accel_mps2 = -6.0;
-               },
-               "accepted"),
-      rss_case("all_too_close",
-               [](GapScene& s) {
-                 s.l1->gap_m = 10.0;
-                 s.l2->gap_m = 10.0;
-                 s.f2->gap_m = 10.0;
-               },
-               "rss_front_l1,rss_front_l2,rss_rear_f2"),
-      rss_case("no_neighbours",
-               [](GapScene& s) {
-                 s.l1.reset();
-                 s.l2.reset();
-                 s.f2.reset();
-               },
-               "accepted"),
-      rss_case("ego_nan", [](GapScene& s) { s.v_ego_mps = kNaN; }, "invalid_speed"),
-      rss_case("f2_above_v_max", [](GapScene& s) { s.f2->speed_mps = 30.5; }, "invalid_speed"),
-      rss_case("l1_negative", [](GapScene& s) { s.l1->speed_mps = -1.0; }, "invalid_speed"),
+      rss_case(
+          "accelerations_ignored",
+          [](GapScene& s) {
+            s.f2->accel_mps2 = 2.0;
+            s.l1->accel_mps2 = -6.0;
+            s.l2->accel_mps2 = -6.0;
+          },
+          "accepted"),
+      rss_case(
+          "all_too_close",
+          [](GapScene& s) {
+            s.l1->gap_m = 10.0;
+            s.l2->gap_m = 10.0;
+            s.f2->gap_m = 10.0;
+          },
+          "rss_front_l1,rss_front_l2,rss_rear_f2"),
+      rss_case(
+          "no_neighbours",
+          [](GapScene& s) {
+            s.l1.reset();
+            s.l2.reset();
+            s.f2.reset();
+          },
+          "accepted"),
+      rss_case(
+          "ego_nan", [](GapScene& s) { s.v_ego_mps = kNaN; }, "invalid_speed"),
+      rss_case(
+          "f2_above_v_max", [](GapScene& s) { s.f2->speed_mps = 30.5; }, "invalid_speed"),
+      rss_case(
+          "l1_negative", [](GapScene& s) { s.l1->speed_mps = -1.0; }, "invalid_speed"),
   };
 }
 
@@ -346,7 +388,8 @@ TEST(GapAcceptanceSweep, BoundariesMatchTheAreasAtEverySpeed) {
 // A comparison with NaN is false, so an unchecked NaN would pass every row: the rules refuse it as invalid input.
 TEST(GapAcceptanceInvalid, NaNGapIsRefused) {
   GapScene s = base_scene(kNaN);
-  for (const GapVerdict& v : {direct_merging_gap(s, kParams), negotiated_merging_gap(s, kParams), rss_gap(s, kParams)}) {
+  for (const GapVerdict& v :
+       {direct_merging_gap(s, kParams), negotiated_merging_gap(s, kParams), rss_gap(s, kParams)}) {
     EXPECT_EQ(v.describe(), "invalid_speed");
   }
   EXPECT_EQ(classify_gap(s, kParams), GapKind::none);
@@ -365,7 +408,8 @@ TEST(GapAcceptanceInvalid, NaNAccelerationIsRefused) {
 TEST(GapAcceptanceInvalid, InvalidSpeedIsTheOnlyConditionReported) {
   GapScene s = base_scene(0.0);  // also inside f2's forbidden area
   s.v_ego_mps = -5.0;
-  for (const GapVerdict& v : {direct_merging_gap(s, kParams), negotiated_merging_gap(s, kParams), rss_gap(s, kParams)}) {
+  for (const GapVerdict& v :
+       {direct_merging_gap(s, kParams), negotiated_merging_gap(s, kParams), rss_gap(s, kParams)}) {
     EXPECT_TRUE(v.failed(GapCondition::invalid_speed));
     EXPECT_FALSE(v.failed(GapCondition::f2_forbidden));
     EXPECT_FALSE(v.failed(GapCondition::f2_negotiable));
@@ -373,7 +417,8 @@ TEST(GapAcceptanceInvalid, InvalidSpeedIsTheOnlyConditionReported) {
   }
 }
 
-// --- GapVerdict, to_string ---------------------------------------------------------------------------------------------
+// --- GapVerdict, to_string
+// ---------------------------------------------------------------------------------------------
 
 TEST(GapVerdict, EmptyIsAccepted) {
   const GapVerdict v;

@@ -107,8 +107,8 @@ TEST(Scenario, OverridesCapVehiclesAndAlternateVendorsForMixed) {
   o.vehicles = 3;
   o.vendor = "mixed";
   o.until_s = 5.0;
-  const std::string text = std::string(kTwoCars) +
-                           "traffic { lane: 2 flow_veh_h: 1200 speed_mps: 20 from_m: -500 to_m: 200 }\n";
+  const std::string text =
+      std::string(kTwoCars) + "traffic { lane: 2 flow_veh_h: 1200 speed_mps: 20 from_m: -500 to_m: 200 }\n";
   const Plan p = plan_of(text, o);
   ASSERT_EQ(p.vehicles.size(), 3U);
   EXPECT_EQ(p.vehicles[0].vendor, "cyclonedds");
@@ -190,7 +190,7 @@ TEST(Scenario, TextsAreBoundedValidUtf8) {
   };
   EXPECT_TRUE(named(std::string(256, 'n')).empty());
   EXPECT_TRUE(named("Fahrstreifenwechsel \xc3\xbc \xe2\x86\x92").empty());  // u-umlaut, an arrow
-  const auto long_name = named(std::string(10 * 1024 * 1024, 'n'));  // 10 MB
+  const auto long_name = named(std::string(10 * 1024 * 1024, 'n'));         // 10 MB
   ASSERT_EQ(long_name.size(), 1U);
   EXPECT_EQ(long_name[0].line, 2);
   EXPECT_EQ(long_name[0].message, "name is 10485760 bytes long, more than 256");

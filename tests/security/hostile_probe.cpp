@@ -87,8 +87,8 @@ int main(int argc, char** argv) {
       const auto* m = std::get_if<Message>(&item);
       if (!m || sender_of(*m) == "ghost2") continue;
       if (const auto* s = std::get_if<VehicleState>(m); s && s->seq >= 1000000) continue;  // our own f2
-      if (const auto* st = std::get_if<MergeStatus>(m); st && st->vehicle == ego && st->request_id == 0 &&
-                                                        st->phase == MergePhase::completed) {
+      if (const auto* st = std::get_if<MergeStatus>(m);
+          st && st->vehicle == ego && st->request_id == 0 && st->phase == MergePhase::completed) {
         continue;  // our own claim (or the ego's own completion, which changes nothing here)
       }
       if (const auto* a = std::get_if<MergeResponse>(m); a && a->from == l1) continue;

@@ -64,8 +64,7 @@ std::vector<std::pair<std::string, long long>> result_values(const Counts& c, co
   std::vector<std::pair<std::string, long long>> values{
       {"accepted", c.accepted},
       {"refused", static_cast<long long>(stats.refused_total())},
-      {"wrong_partition",
-       static_cast<long long>(stats.refused[static_cast<std::size_t>(Refusal::wrong_partition)])},
+      {"wrong_partition", static_cast<long long>(stats.refused[static_cast<std::size_t>(Refusal::wrong_partition)])},
       {"to_marker", c.requests_to_marker}};
   for (const auto& [sender, n] : c.accepted_from) values.emplace_back("from_" + sender, n);
   for (const auto& [h, n] : c.handling) values.emplace_back("handling_" + h, n);

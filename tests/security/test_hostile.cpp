@@ -151,14 +151,18 @@ struct FleetRun {
 FleetRun run_with_probe(const std::string& tag, const std::vector<std::string>& extra) {
   const fs::path scenario = g_root / "hostile.textproto";
   std::ofstream(scenario) << kScenario;
-  std::vector<std::string> fleet{g_options.row,  "fleet",   scenario.string(),
-                                 "--vendor=" + g_options.vendor, "--domain=" + std::to_string(g_options.domain),
-                                 "--quiet",      "--trace=" + (g_root / (tag + ".trace")).string(),
+  std::vector<std::string> fleet{g_options.row,
+                                 "fleet",
+                                 scenario.string(),
+                                 "--vendor=" + g_options.vendor,
+                                 "--domain=" + std::to_string(g_options.domain),
+                                 "--quiet",
+                                 "--trace=" + (g_root / (tag + ".trace")).string(),
                                  "--startup-bound=60"};
   fleet.insert(fleet.end(), extra.begin(), extra.end());
   Child f(tag + "_fleet", fleet);
-  // The run starts after the join (seconds; on a loaded host tens of seconds) and lasts 12 s; the probe writes for 45 s,
-  // until after its end (what it writes after the run changes nothing).
+  // The run starts after the join (seconds; on a loaded host tens of seconds) and lasts 12 s; the probe writes for 45
+  // s, until after its end (what it writes after the run changes nothing).
   Child probe(tag + "_probe", {g_options.probe, "--vendor=" + g_options.vendor,
                                "--domain=" + std::to_string(g_options.domain), "--limit=45", "--epoch-in=2"});
   FleetRun r;

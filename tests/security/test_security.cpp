@@ -282,8 +282,7 @@ void expect_pairs_apart(const std::string& tag, const std::string& fleet_talker,
                {"--role=talker", "--id=" + fleet_talker, secure(g_keys.fleet), kLimit, stop.flag()});
   Probe eavesdropper(tag + "_listener", with_flag({"--role=listener", "--id=" + outsiders.listener_id, kLimit,
                                                    until_heard(outsiders.talker_id), stop.flag()}));
-  Probe intruder(tag + "_talker",
-                 with_flag({"--role=talker", "--id=" + outsiders.talker_id, kLimit, stop.flag()}));
+  Probe intruder(tag + "_talker", with_flag({"--role=talker", "--id=" + outsiders.talker_id, kLimit, stop.flag()}));
   ASSERT_TRUE(listener.wait_for_line("REACHED", kBound)) << listener.output();
   ASSERT_TRUE(eavesdropper.wait_for_line("REACHED", kBound)) << eavesdropper.output();
   stop.make();
@@ -426,8 +425,7 @@ TEST_F(Security, AnEncryptedRunShowsNoPlaintextPayloadOnLoopback) {
   {
     LoopbackCapture capture;
     StopFile stop("capture_plain");
-    Probe listener("capture_plain_listener",
-                   {"--role=listener", "--id=car2", "--to=" + marker, kLimit, until_marker});
+    Probe listener("capture_plain_listener", {"--role=listener", "--id=car2", "--to=" + marker, kLimit, until_marker});
     Probe talker("capture_plain_talker", {"--role=talker", "--id=car1", "--to=" + marker, kLimit, stop.flag()});
     ASSERT_EQ(listener.wait(kBound), 0) << listener.output();
     stop.make();
@@ -479,10 +477,14 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&](const char* key) { return a.substr(std::strlen(key)); };
-    if (a.rfind("--vendor=", 0) == 0) g_options.vendor = value("--vendor=");
-    else if (a.rfind("--domain=", 0) == 0) g_options.domain = std::stoi(value("--domain="));
-    else if (a.rfind("--probe=", 0) == 0) g_options.probe = value("--probe=");
-    else if (a.rfind("--row=", 0) == 0) g_options.row = value("--row=");
+    if (a.rfind("--vendor=", 0) == 0)
+      g_options.vendor = value("--vendor=");
+    else if (a.rfind("--domain=", 0) == 0)
+      g_options.domain = std::stoi(value("--domain="));
+    else if (a.rfind("--probe=", 0) == 0)
+      g_options.probe = value("--probe=");
+    else if (a.rfind("--row=", 0) == 0)
+      g_options.row = value("--row=");
   }
   return RUN_ALL_TESTS();
 }

@@ -12,9 +12,9 @@
 
 #include "row/trace.pb.h"
 
-#include "row/vehicle/referee.hpp"
 #include "row/sim/merge_trial.hpp"
 #include "row/trace/trace.hpp"
+#include "row/vehicle/referee.hpp"
 
 namespace {
 

@@ -667,8 +667,8 @@ TEST(TraceParse, RefusesWhatNoRunSays) {
        "record 1: footer: event 0: event other 'ghost' is not a vehicle of the header"},
       {"speed -1e300", head + state_at(0, "ego", [](pb::VehicleState& v) { v.set_speed_mps(-1e300); }), head.size(),
        "record 1: entry: vehicle_state speed_mps -1e+300 is outside 0 .. 60"},
-      {"position 1e300", head + state_at(0, "ego", [](pb::VehicleState& v) { v.set_position_m(1e300); }),
-       head.size(), "record 1: entry: vehicle_state position_m 1e+300 is outside -1e+07 .. 1e+07"},
+      {"position 1e300", head + state_at(0, "ego", [](pb::VehicleState& v) { v.set_position_m(1e300); }), head.size(),
+       "record 1: entry: vehicle_state position_m 1e+300 is outside -1e+07 .. 1e+07"},
       {"lateral progress 2", head + state_at(0, "ego", [](pb::VehicleState& v) { v.set_lateral_progress(2); }),
        head.size(), "record 1: entry: vehicle_state lateral_progress 2 is outside 0 .. 1"},
       {"step backwards", head + ok + state_at(4, "t1", plain), head.size() + ok.size(),
@@ -732,8 +732,7 @@ TEST(InputFile, LimitAndKind) {
   ASSERT_TRUE(std::holds_alternative<io::InputError>(big));
   EXPECT_EQ(std::get<io::InputError>(big).reason, "100 bytes, more than the limit of 99 bytes for this kind of file");
   EXPECT_EQ(std::get<io::InputError>(io::read_input("", 10)).reason, "an empty path");
-  EXPECT_EQ(std::get<io::InputError>(io::read_input("/dev/null", 10)).reason,
-            "a character device, not a regular file");
+  EXPECT_EQ(std::get<io::InputError>(io::read_input("/dev/null", 10)).reason, "a character device, not a regular file");
   std::filesystem::remove(path);
 }
 

@@ -1,6 +1,7 @@
-// The Fast DDS adapter answers syscall(SYS_gettid) from a per-thread cache (src/transport/fastdds/participant_setup.cpp,
-// docs/performance.md "Lockstep speed"): the answer must be the kernel's id of the calling thread in every thread and
-// in a child after fork(), and every other system call must pass through unchanged, results and errno included.
+// The Fast DDS adapter answers syscall(SYS_gettid) from a per-thread cache
+// (src/transport/fastdds/participant_setup.cpp, docs/performance.md "Lockstep speed"): the answer must be the kernel's
+// id of the calling thread in every thread and in a child after fork(), and every other system call must pass through
+// unchanged, results and errno included.
 #include <dlfcn.h>
 #include <gtest/gtest.h>
 #include <signal.h>

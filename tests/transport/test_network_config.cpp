@@ -61,9 +61,8 @@ TEST(ParseNetwork, ReadsEveryKind) {
 }
 
 TEST(ParseNetwork, WritesTheSpecItRead) {
-  for (const char* spec : {"loopback", "interface:veth.7", "peers:192.168.1.20@wlan0",
-                           "peers:10.0.0.1,10.0.0.2@br-lan", "discovery-server:127.0.0.1:1@lo",
-                           "discovery-server:10.232.0.1:65535@rowmh-a0"}) {
+  for (const char* spec : {"loopback", "interface:veth.7", "peers:192.168.1.20@wlan0", "peers:10.0.0.1,10.0.0.2@br-lan",
+                           "discovery-server:127.0.0.1:1@lo", "discovery-server:10.232.0.1:65535@rowmh-a0"}) {
     EXPECT_EQ(to_string(parsed(spec)), spec);
   }
 }
@@ -162,8 +161,7 @@ TEST(FastddsNetworkXml, PeersAreTheInitialPeersWithoutMulticast) {
   EXPECT_NE(xml.find("<address>10.232.0.3</address>"), std::string::npos);
   EXPECT_EQ(xml.find("239.255.0.1"), std::string::npos);
   EXPECT_EQ(xml.find("MulticastLocatorList"), std::string::npos);
-  EXPECT_NE(xml.find("<maxInitialPeersRange>" + std::to_string(peer_participants_per_host) + "<"),
-            std::string::npos);
+  EXPECT_NE(xml.find("<maxInitialPeersRange>" + std::to_string(peer_participants_per_host) + "<"), std::string::npos);
 }
 
 TEST(FastddsNetworkXml, DiscoveryServerMakesAClientOfServerZero) {

@@ -8,8 +8,8 @@
 #include <chrono>
 #include <cstring>
 #include <functional>
-#include <thread>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "row/transport/backend.hpp"
@@ -28,8 +28,8 @@ namespace {
 std::string g_vendor = "cyclonedds";
 int g_domain = 204;
 
-constexpr Topic all_topics[] = {Topic::vehicle_state, Topic::merge_intent,  Topic::merge_request, Topic::merge_response,
-                                Topic::merge_status,  Topic::clock_tick,    Topic::step_report};
+constexpr Topic all_topics[] = {Topic::vehicle_state, Topic::merge_intent, Topic::merge_request, Topic::merge_response,
+                                Topic::merge_status,  Topic::clock_tick,   Topic::step_report};
 
 bool same(const TopicQos& a, const TopicQos& b) {
   return a.reliable == b.reliable && a.transient_local == b.transient_local && a.depth == b.depth;
@@ -42,7 +42,7 @@ TEST(Table, WritersAreReliableTransientLocalWithTheDocumentedDepths) {
     Topic topic;
     std::int32_t depth;
   };
-  const Row rows[] = {{Topic::vehicle_state, 4}, {Topic::merge_intent, 4},  {Topic::merge_request, 16},
+  const Row rows[] = {{Topic::vehicle_state, 4},   {Topic::merge_intent, 4},  {Topic::merge_request, 16},
                       {Topic::merge_response, 16}, {Topic::merge_status, 16}, {Topic::clock_tick, 4},
                       {Topic::step_report, 4}};
   for (const Row& r : rows) {

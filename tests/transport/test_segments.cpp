@@ -20,8 +20,8 @@
 #include <limits>
 #include <map>
 #include <optional>
-#include <stdexcept>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -132,7 +132,7 @@ TEST(SegmentPeers, HandoverIsSilentAndTheLastSegmentReportsTheLoss) {
   EXPECT_FALSE(e[0].alive);
   EXPECT_FALSE(peers.alive("car1"));
   EXPECT_FALSE(peers.report(4, "car1", false));  // nothing to lose twice
-  EXPECT_TRUE(peers.report(5, "car1", true));     // and it may come back
+  EXPECT_TRUE(peers.report(5, "car1", true));    // and it may come back
 }
 
 TEST(SegmentPeers, ALossFromASegmentThatNeverHadThePeerIsIgnored) {
@@ -223,12 +223,12 @@ TEST(SegmentTransport, TheSenderCheckReadsTheIdAfterTheFirstDot) {
   std::vector<std::int32_t> moves;
   auto q = std::make_shared<IncomingQueue>();
   Transport t{std::make_unique<ScriptedBackend>(moves), q, {}, 200.0};
-  q->push(state_of("car1", 10.0), std::string{"s0.car1"});        // accepted
+  q->push(state_of("car1", 10.0), std::string{"s0.car1"});         // accepted
   q->push(state_of("car_1-x", 10.0), std::string{"s-3.car_1-x"});  // accepted (ids hold no dot: [A-Za-z0-9_-])
-  q->push(state_of("car2", 10.0), std::string{"s0.car1"});        // car1's partition, car2's name: refused
-  q->push(state_of("car1", 10.0), std::string{"s0"});             // no id at all: refused
-  q->push(state_of("car1", 10.0), std::string{"car1"});           // not a segment partition: refused
-  q->push(MergeIntent{"car1", 1, 2, now(), true, now()}, std::string{"car1"});    // other topics: as before
+  q->push(state_of("car2", 10.0), std::string{"s0.car1"});         // car1's partition, car2's name: refused
+  q->push(state_of("car1", 10.0), std::string{"s0"});              // no id at all: refused
+  q->push(state_of("car1", 10.0), std::string{"car1"});            // not a segment partition: refused
+  q->push(MergeIntent{"car1", 1, 2, now(), true, now()}, std::string{"car1"});     // other topics: as before
   q->push(MergeIntent{"car1", 1, 2, now(), true, now()}, std::string{"s0.car1"});  // ... so this is refused
   std::vector<Incoming> out;
   t.drain(now(), out);
@@ -453,8 +453,8 @@ TEST_F(OnDds, AdjacentSegmentsHearEachOtherTwoApartDoNotAndAMoveBringsThemTogeth
 
   // c drives away to segment 4: out of range of a (0) and b (1), which report it lost within a bound.
   tell("c", "pos 850");
-  ASSERT_TRUE(watch_until([&] { return car("a").lost_events["c"] == 1 && car("b").lost_events["c"] == 1; },
-                          seconds{20}))
+  ASSERT_TRUE(
+      watch_until([&] { return car("a").lost_events["c"] == 1 && car("b").lost_events["c"] == 1; }, seconds{20}))
       << "a lost c " << car("a").lost_events["c"] << ", b lost c " << car("b").lost_events["c"];
   watch_until([] { return false; }, seconds{1});
   EXPECT_FALSE(car("a").alive["c"]);

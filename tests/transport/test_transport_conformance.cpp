@@ -7,10 +7,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <dirent.h>
 #include <chrono>
 #include <cmath>
 #include <cstring>
-#include <dirent.h>
 #include <functional>
 #include <limits>
 #include <set>
@@ -29,7 +29,7 @@ struct SuiteOptions {
   std::string vendor = "inproc";
   std::string peer_vendor;  // vendor of the probe process; defaults to vendor
   int domain = 60;
-  std::string probe;        // path of transport_probe
+  std::string probe;  // path of transport_probe
 };
 SuiteOptions g_options;
 
@@ -256,10 +256,14 @@ TEST_F(Conformance, BadSamplesAreRefusedWithTheirReason) {
   to_self.to = "mallory";
   to_self.sent_at = now();
   const Case cases[] = {
-      {"nan speed", nan_speed, Refusal::not_finite},    {"lane 9", far_lane, Refusal::unknown_lane},
-      {"bad id", bad_id, Refusal::bad_id},              {"future stamp", future, Refusal::stamp_in_future},
-      {"300 m/s", too_fast, Refusal::out_of_range},     {"version 99", old_version, Refusal::bad_version},
-      {"decision 7", bad_enum, Refusal::unknown_enum},  {"to itself", to_self, Refusal::self_addressed},
+      {"nan speed", nan_speed, Refusal::not_finite},
+      {"lane 9", far_lane, Refusal::unknown_lane},
+      {"bad id", bad_id, Refusal::bad_id},
+      {"future stamp", future, Refusal::stamp_in_future},
+      {"300 m/s", too_fast, Refusal::out_of_range},
+      {"version 99", old_version, Refusal::bad_version},
+      {"decision 7", bad_enum, Refusal::unknown_enum},
+      {"to itself", to_self, Refusal::self_addressed},
   };
   // One case at a time: each bad sample is written alone and the test waits (bounded) until b has refused it. The
   // verdict depends on what arrived, not on order across topics nor on more samples than a key's history keeps
@@ -357,8 +361,8 @@ class Child {
 
 std::vector<std::string> probe_args(const std::string& role, const std::string& id, const std::string& peer = "") {
   const std::string vendor = g_options.peer_vendor.empty() ? g_options.vendor : g_options.peer_vendor;
-  return {g_options.probe, "--vendor=" + vendor, "--domain=" + std::to_string(g_options.domain), "--role=" + role,
-          "--id=" + id, "--peer=" + peer};
+  return {g_options.probe,  "--vendor=" + vendor, "--domain=" + std::to_string(g_options.domain),
+          "--role=" + role, "--id=" + id,         "--peer=" + peer};
 }
 
 TEST_F(Conformance, AKilledPeerProcessIsReportedLost) {
@@ -368,21 +372,28 @@ TEST_F(Conformance, AKilledPeerProcessIsReportedLost) {
   Child probe(probe_args("state", "victim"));
   ASSERT_GT(probe.pid(), 0);
   std::vector<Incoming> got;
-  ASSERT_TRUE(receive_until(*b, got, [](const auto& in) {
-    for (const auto& v : messages<VehicleState>(in)) {
-      if (v.id == "victim") return true;
-    }
-    return false;
-  }, seconds{15})) << "the probe's state never arrived";
+  ASSERT_TRUE(receive_until(
+      *b, got,
+      [](const auto& in) {
+        for (const auto& v : messages<VehicleState>(in)) {
+          if (v.id == "victim") return true;
+        }
+        return false;
+      },
+      seconds{15}))
+      << "the probe's state never arrived";
   probe.kill_and_reap(SIGKILL);
   const auto killed_at = Clock::now();
   got.clear();
-  const bool lost = receive_until(*b, got, [](const std::vector<Incoming>& in) {
-    for (const auto& item : in) {
-      if (const auto* e = std::get_if<PeerEvent>(&item); e && e->peer == "victim" && !e->alive) return true;
-    }
-    return false;
-  }, seconds{5});
+  const bool lost = receive_until(
+      *b, got,
+      [](const std::vector<Incoming>& in) {
+        for (const auto& item : in) {
+          if (const auto* e = std::get_if<PeerEvent>(&item); e && e->peer == "victim" && !e->alive) return true;
+        }
+        return false;
+      },
+      seconds{5});
   const double detected_s = std::chrono::duration<double>(Clock::now() - killed_at).count();
   RecordProperty("peer_loss_detected_s", std::to_string(detected_s));
   // Bound: the 1 s liveliness lease plus scheduling; 3 s is the stated bound (docs/transport.md).
@@ -398,8 +409,8 @@ TEST_F(Conformance, NegotiationWithAnotherProcessInBothRoles) {
     Child responder(probe_args("responder", "peer_f2"));
     ASSERT_GT(responder.pid(), 0);
     std::vector<Incoming> got;
-    ASSERT_TRUE(receive_until(*me, got, [](const auto& in) { return !messages<VehicleState>(in).empty(); },
-                              seconds{15}));
+    ASSERT_TRUE(receive_until(
+        *me, got, [](const auto& in) { return !messages<VehicleState>(in).empty(); }, seconds{15}));
     MergeRequest r;
     r.request_id = 1;
     r.from = "suite";
@@ -411,14 +422,17 @@ TEST_F(Conformance, NegotiationWithAnotherProcessInBothRoles) {
     // every 0.5 s within the window, and the responder answers a duplicate alike (docs/protocol.md).
     auto last_sent = Clock::now() - seconds{1};
     got.clear();
-    receive_until(*me, got, [&](const auto& in) {
-      if (Clock::now() - last_sent >= milliseconds{500}) {
-        EXPECT_EQ(me->publish(r, now()), Status::ok);
-        last_sent = Clock::now();
-      }
-      for (const auto& resp : messages<MergeResponse>(in)) session.on_response(resp, now());
-      return session.ended();
-    }, seconds{3});
+    receive_until(
+        *me, got,
+        [&](const auto& in) {
+          if (Clock::now() - last_sent >= milliseconds{500}) {
+            EXPECT_EQ(me->publish(r, now()), Status::ok);
+            last_sent = Clock::now();
+          }
+          for (const auto& resp : messages<MergeResponse>(in)) session.on_response(resp, now());
+          return session.ended();
+        },
+        seconds{3});
     ASSERT_TRUE(session.ended()) << "no answer within the 3 s window";
     EXPECT_EQ(*session.end(), SessionEnd::consented);
   }
@@ -427,21 +441,25 @@ TEST_F(Conformance, NegotiationWithAnotherProcessInBothRoles) {
     ASSERT_GT(requester.pid(), 0);
     std::vector<Incoming> got;
     bool answered = false;
-    receive_until(*me, got, [&](const auto& in) {
-      answered = false;  // answer every copy of the request: the probe repeats it until it hears us
-      for (const auto& req : messages<MergeRequest>(in)) {
-        if (req.to != "suite") continue;
-        MergeResponse yes;
-        yes.request_id = req.request_id;
-        yes.from = "suite";
-        yes.to = req.from;
-        yes.decision = Decision::consent;
-        yes.sent_at = now();
-        answered = me->publish(yes, now()) == Status::ok || answered;
-      }
-      int status = 0;
-      return ::waitpid(requester.pid(), &status, WNOHANG) == requester.pid() ? (requester.forget(status), true) : false;
-    }, seconds{25});
+    receive_until(
+        *me, got,
+        [&](const auto& in) {
+          answered = false;  // answer every copy of the request: the probe repeats it until it hears us
+          for (const auto& req : messages<MergeRequest>(in)) {
+            if (req.to != "suite") continue;
+            MergeResponse yes;
+            yes.request_id = req.request_id;
+            yes.from = "suite";
+            yes.to = req.from;
+            yes.decision = Decision::consent;
+            yes.sent_at = now();
+            answered = me->publish(yes, now()) == Status::ok || answered;
+          }
+          int status = 0;
+          return ::waitpid(requester.pid(), &status, WNOHANG) == requester.pid() ? (requester.forget(status), true)
+                                                                                 : false;
+        },
+        seconds{25});
     EXPECT_EQ(requester.exit_code(), 0) << "the probe did not see its negotiation consented";
   }
 }
@@ -492,10 +510,14 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&](const char* key) { return a.substr(std::strlen(key)); };
-    if (a.rfind("--vendor=", 0) == 0) g_options.vendor = value("--vendor=");
-    else if (a.rfind("--peer-vendor=", 0) == 0) g_options.peer_vendor = value("--peer-vendor=");
-    else if (a.rfind("--domain=", 0) == 0) g_options.domain = std::stoi(value("--domain="));
-    else if (a.rfind("--probe=", 0) == 0) g_options.probe = value("--probe=");
+    if (a.rfind("--vendor=", 0) == 0)
+      g_options.vendor = value("--vendor=");
+    else if (a.rfind("--peer-vendor=", 0) == 0)
+      g_options.peer_vendor = value("--peer-vendor=");
+    else if (a.rfind("--domain=", 0) == 0)
+      g_options.domain = std::stoi(value("--domain="));
+    else if (a.rfind("--probe=", 0) == 0)
+      g_options.probe = value("--probe=");
   }
   return RUN_ALL_TESTS();
 }

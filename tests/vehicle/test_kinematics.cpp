@@ -57,9 +57,7 @@ TEST(Advance, BrakingHard) {
   expect_state(advance(at(0.0, 20.0), -6.0, 0.1, kParams), 1.97, 19.4);
 }
 
-TEST(Advance, ZeroStepChangesNothing) {
-  expect_state(advance(at(7.0, 12.0), 2.0, 0.0, kParams), 7.0, 12.0);
-}
+TEST(Advance, ZeroStepChangesNothing) { expect_state(advance(at(7.0, 12.0), 2.0, 0.0, kParams), 7.0, 12.0); }
 
 TEST(Advance, AccelerationIsClampedToTheLimits) {
   // a = 5 -> 2: s = 20*1 + 2*1/2 = 21, v = 22
@@ -212,8 +210,8 @@ TEST(AdvanceLateral, StepCountFollowsTheDuration) {
     int steps;
   };
   // steps = duration / dt: 4/0.1 = 40, 4/0.05 = 80, 3/0.1 = 30, 2.5/0.1 = 25, 4/0.3 = 13.33 -> 14
-  for (const Row& r : {Row{4.0, 0.1, 40}, Row{4.0, 0.05, 80}, Row{3.0, 0.1, 30}, Row{2.5, 0.1, 25},
-                       Row{4.0, 0.3, 14}}) {
+  for (const Row& r :
+       {Row{4.0, 0.1, 40}, Row{4.0, 0.05, 80}, Row{3.0, 0.1, 30}, Row{2.5, 0.1, 25}, Row{4.0, 0.3, 14}}) {
     Params p;
     p.lateral_duration_s = r.duration_s;
     LateralState s = starting_move();

@@ -153,7 +153,7 @@ TEST_F(RefereeTest, CollisionsNowListsEveryCollisionOfTheLastStepReportedOrNot) 
   step(milliseconds{100}, {car("a", 2, 0.0), car("b", 2, 4.0)});
   EXPECT_EQ(referee_.collisions_now().size(), 1U);  // still colliding, though reported once only
   step(milliseconds{200}, {car("a", 2, 0.0), car("b", 2, 5.0)});
-  EXPECT_TRUE(referee_.collisions_now().empty());   // exactly one length apart: touching is not a collision
+  EXPECT_TRUE(referee_.collisions_now().empty());  // exactly one length apart: touching is not a collision
 }
 
 // --- Vehicles the run lost (Referee::vehicle_lost): their areas, judged at their last speed ---
@@ -173,7 +173,8 @@ class LostAreaTest : public RefereeTest {
   // Both at 20 m/s; the ego moves on by 2 m a step, as f2's phantom does.
   void lose_f2_at(double d) {
     step(milliseconds{0}, {at(car("ego", 1, 0.0), milliseconds{0}), at(car("f2", 2, f2_at(d)), milliseconds{0})});
-    step(milliseconds{100}, {at(car("ego", 1, 2.0), milliseconds{100}), at(car("f2", 2, f2_at(d) + 2.0), milliseconds{100})});
+    step(milliseconds{100},
+         {at(car("ego", 1, 2.0), milliseconds{100}), at(car("f2", 2, f2_at(d) + 2.0), milliseconds{100})});
     ASSERT_TRUE(referee_.vehicle_lost("f2"));
   }
   std::size_t lost_area_entries() const {
@@ -230,7 +231,8 @@ TEST_F(LostAreaTest, TheLostVehicleIsTakenToGoOnAtItsLastSpeed) {
   // 10 m, so a move that starts then enters its area; a phantom left where it was last heard would be 15 m behind.
   const Params p;
   const double fn = *negotiable_boundary_f2(20.0, 25.0, p);
-  step(milliseconds{0}, {at(car("ego", 1, 0.0), milliseconds{0}), at(car("f2", 2, f2_at(fn + 5.0), 25.0), milliseconds{0})});
+  step(milliseconds{0},
+       {at(car("ego", 1, 0.0), milliseconds{0}), at(car("f2", 2, f2_at(fn + 5.0), 25.0), milliseconds{0})});
   ASSERT_TRUE(referee_.vehicle_lost("f2"));
   step(milliseconds{1000}, {at(car("ego", 1, 20.0), milliseconds{1000})});
   EXPECT_TRUE(referee_.violations().empty());  // not moving over
@@ -251,8 +253,8 @@ TEST_F(LostAreaTest, AMoveInProgressMayGoOnOutsideTheLostF2sForbiddenAreaButNotI
   referee_.observe(response(1, Decision::consent));
   referee_.observe(started(StatusReason::consented, 1));
   step(milliseconds{0}, {at(car("ego", 1, 0.0), milliseconds{0}), at(car("f2", 2, f2_at(50.0)), milliseconds{0})});
-  step(milliseconds{100}, {at(car("ego", 1, 2.0, 20, 0, 2), milliseconds{100}),
-                           at(car("f2", 2, f2_at(50.0) + 2.0), milliseconds{100})});
+  step(milliseconds{100},
+       {at(car("ego", 1, 2.0, 20, 0, 2), milliseconds{100}), at(car("f2", 2, f2_at(50.0) + 2.0), milliseconds{100})});
   ASSERT_TRUE(referee_.violations().empty());
   ASSERT_TRUE(referee_.vehicle_lost("f2"));
   step(milliseconds{200}, {at(car("ego", 1, 4.0, 20, 0, 2), milliseconds{200})});
@@ -283,15 +285,16 @@ TEST_F(LostAreaTest, ALiveFollowerBetweenTheEgoAndTheLostOneIsTheF2ThatCounts) {
   step(milliseconds{0}, {at(car("ego", 1, 0.0), milliseconds{0}), at(car("f2", 2, f2_at(115.0)), milliseconds{0}),
                          at(car("x", 2, f2_at(115.0) - 10.0), milliseconds{0})});
   ASSERT_TRUE(referee_.vehicle_lost("x"));
-  step(milliseconds{100}, {at(car("ego", 1, 2.0, 20, 0, 2), milliseconds{100}),
-                           at(car("f2", 2, f2_at(115.0) + 2.0), milliseconds{100})});
+  step(milliseconds{100},
+       {at(car("ego", 1, 2.0, 20, 0, 2), milliseconds{100}), at(car("f2", 2, f2_at(115.0) + 2.0), milliseconds{100})});
   EXPECT_TRUE(referee_.violations().empty());
 }
 
 TEST_F(LostAreaTest, ALostVehicleDoesNotComeBack) {
   // A late state of the lost f2, right beside the ego, is neither a collision nor an area: it is ignored.
   lose_f2_at(120.0);
-  step(milliseconds{200}, {at(car("ego", 1, 4.0, 20, 0, 2), milliseconds{200}), at(car("f2", 1, 3.0), milliseconds{200})});
+  step(milliseconds{200},
+       {at(car("ego", 1, 4.0, 20, 0, 2), milliseconds{200}), at(car("f2", 1, 3.0), milliseconds{200})});
   EXPECT_TRUE(referee_.collisions_now().empty());
   EXPECT_TRUE(referee_.violations().empty());
   EXPECT_EQ(referee_.lost_states().at("f2").position_m, f2_at(120.0) + 2.0);  // its last state as judged

@@ -63,7 +63,10 @@ TEST(VehicleMap, AgreesWithStdMapOnARandomSequenceOfOperations) {
   for (int i = 0; i < 2000; ++i) {
     const VehicleId key = "v" + std::to_string(id(rng));
     switch (op(rng)) {
-      case 0: flat[key] = i; tree[key] = i; break;
+      case 0:
+        flat[key] = i;
+        tree[key] = i;
+        break;
       case 1: EXPECT_EQ(flat.erase(key), tree.erase(key)); break;
       default: EXPECT_EQ(flat.count(key), tree.count(key)); break;
     }

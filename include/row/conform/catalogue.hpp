@@ -40,7 +40,7 @@ enum class CaseId : unsigned char {
 
 struct CaseInfo {
   CaseId id;
-  std::string name;         ///< e.g. "responder.answers_within_window"
+  std::string name;  ///< e.g. "responder.answers_within_window"
   Role role;
   std::string description;  ///< one line
   std::string scene;        ///< the scene's name (scene.hpp): where the IUT and the kit's vehicles are

@@ -21,9 +21,9 @@
 #include <optional>
 #include <vector>
 
-#include "row/vehicle/referee.hpp"
 #include "row/scenario/scenario.hpp"
 #include "row/transport/transport.hpp"
+#include "row/vehicle/referee.hpp"
 
 namespace row::conform {
 
@@ -43,9 +43,9 @@ struct Arrival {
 /// One vehicle the kit plays: its state, its motion, whether it still publishes.
 struct Fake {
   VehicleState state;
-  double accel_mps2 = 0.0;     ///< applied from the next step on (clamped at speed 0)
-  bool publishing = true;      ///< false: its state stream has stopped (the IUT must see it go stale)
-  double lateral_rate = 0.0;   ///< lateral progress per second while moving (1 / lateral_duration)
+  double accel_mps2 = 0.0;    ///< applied from the next step on (clamped at speed 0)
+  bool publishing = true;     ///< false: its state stream has stopped (the IUT must see it go stale)
+  double lateral_rate = 0.0;  ///< lateral progress per second while moving (1 / lateral_duration)
 };
 
 class Counterpart {

@@ -20,13 +20,13 @@ const char* to_string(Outcome o) noexcept;
 struct Verdict {
   std::string case_name;
   Outcome outcome = Outcome::passed;
-  std::string message;   ///< the message type concerned, e.g. "MergeResponse" (failures)
-  std::string field;     ///< the field concerned, e.g. "decision" (failures; may be empty)
-  std::string expected;  ///< what the protocol requires
-  std::string actual;    ///< what came (or "nothing")
+  std::string message;     ///< the message type concerned, e.g. "MergeResponse" (failures)
+  std::string field;       ///< the field concerned, e.g. "decision" (failures; may be empty)
+  std::string expected;    ///< what the protocol requires
+  std::string actual;      ///< what came (or "nothing")
   std::optional<Time> at;  ///< run time of the offending sample or of the deadline that passed
-  std::string note;      ///< for passes and inconclusive verdicts: what was seen (e.g. "consent at 1.1 s")
-  Duration took{};       ///< wall time of the case, the IUT's start-up included
+  std::string note;        ///< for passes and inconclusive verdicts: what was seen (e.g. "consent at 1.1 s")
+  Duration took{};         ///< wall time of the case, the IUT's start-up included
 
   bool passed() const noexcept { return outcome == Outcome::passed; }
   /// @return one line: "FAIL name: MergeResponse.decision at 4.2 s: expected ..., got ...", or "PASS name (note)".

@@ -34,8 +34,7 @@ std::uint64_t failure_point_key(const FailurePoint& point) noexcept;
 
 /// @return the setup of one trial: `base` with the point's strategy and flow and the fault drawn from `seed`
 /// (sim::draw_failure).
-sim::FailureTrialSetup failure_setup(const sim::FailureTrialSetup& base, const FailurePoint& point,
-                                     std::uint64_t seed);
+sim::FailureTrialSetup failure_setup(const sim::FailureTrialSetup& base, const FailurePoint& point, std::uint64_t seed);
 
 /// One failure trial as the table sees it.
 struct FailureOutcome {

@@ -34,7 +34,8 @@ struct Fig10Row {
   double success_rate = 0.0;
 };
 
-inline constexpr const char* fig9_header = "strategy,consent_probability,flow_veh_h,trials,mean_time_s,ci95_s,capped_share";
+inline constexpr const char* fig9_header =
+    "strategy,consent_probability,flow_veh_h,trials,mean_time_s,ci95_s,capped_share";
 inline constexpr const char* fig10_header = "strategy,consent_probability,flow_veh_h,budget_s,trials,success_rate";
 
 /// @return the Fig 9 rows of `results`: every arm (outer) at every flow. Points missing from `results` are skipped.

@@ -57,9 +57,9 @@ class StderrProgress final : public ProgressSink {
 };
 
 struct RunnerOptions {
-  unsigned threads = 0;                ///< worker threads; 0: every core (std::thread::hardware_concurrency)
+  unsigned threads = 0;  ///< worker threads; 0: every core (std::thread::hardware_concurrency)
   std::uint64_t base_seed = 1;
-  ProgressSink* progress = nullptr;    ///< may be null
+  ProgressSink* progress = nullptr;  ///< may be null
   /// The identity of each point in the seed (trial_seed's `point`); empty: the point's index. A point keyed by what
   /// it is (strategy, flow) keeps its trials when other points are added or removed.
   std::vector<std::uint64_t> point_keys;

@@ -16,10 +16,10 @@
 #include <string>
 #include <vector>
 
-#include "row/vehicle/referee.hpp"
 #include "row/fleet/lockstep.hpp"
 #include "row/fleet/step_observer.hpp"
 #include "row/scenario/scenario.hpp"
+#include "row/vehicle/referee.hpp"
 
 namespace row::fleet {
 
@@ -109,7 +109,7 @@ class RunJudge {
   std::vector<MergeStatus> statuses_;
   std::map<VehicleId, VehicleState> final_;
   std::map<VehicleId, LaneIndex> targets_;  // merging vehicle -> its target lane
-  std::map<VehicleId, Time> completed_;      // merging vehicle -> the stamp of its first state in its target lane
+  std::map<VehicleId, Time> completed_;     // merging vehicle -> the stamp of its first state in its target lane
   std::vector<ContradictedClaim> contradicted_;
   std::vector<ContradictedState> contradicted_states_;
   std::map<VehicleId, VehicleState> track_;  // the newest state judged of each vehicle (the first heard anchors it)

@@ -18,9 +18,9 @@
 namespace row::io {
 
 /// The limits, in one place (docs/trace.md lists them).
-inline constexpr std::uint64_t max_scenario_bytes = std::uint64_t{4} << 20;    ///< a scenario file: 4 MiB
-inline constexpr std::uint64_t max_hosts_bytes = std::uint64_t{1} << 20;       ///< a hosts file: 1 MiB
-inline constexpr std::uint64_t max_vendor_xml_bytes = std::uint64_t{4} << 20;  ///< a vendor XML file: 4 MiB
+inline constexpr std::uint64_t max_scenario_bytes = std::uint64_t{4} << 20;       ///< a scenario file: 4 MiB
+inline constexpr std::uint64_t max_hosts_bytes = std::uint64_t{1} << 20;          ///< a hosts file: 1 MiB
+inline constexpr std::uint64_t max_vendor_xml_bytes = std::uint64_t{4} << 20;     ///< a vendor XML file: 4 MiB
 inline constexpr std::uint64_t max_security_file_bytes = std::uint64_t{1} << 20;  ///< a certificate, key, XML: 1 MiB
 /// A trace is read as a stream, record by record (each record is bounded by row::trace::max_record_bytes), so the
 /// whole file has no size limit.

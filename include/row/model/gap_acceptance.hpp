@@ -21,7 +21,7 @@ namespace row {
 
 /// A neighbour as the gap rules see it.
 struct GapNeighbour {
-  double gap_m = 0.0;        ///< Bumper-to-bumper distance to the ego (may be negative: overlap).
+  double gap_m = 0.0;  ///< Bumper-to-bumper distance to the ego (may be negative: overlap).
   double speed_mps = 0.0;
   double accel_mps2 = 0.0;
 };

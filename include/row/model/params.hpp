@@ -14,13 +14,13 @@ namespace row {
 
 struct Params {
   // --- The paper, Section 5.1 -------------------------------------------------------------------------------------
-  double vehicle_length_m = 5.0;   ///< l_vehicle: every vehicle has the same size (A3).
-  double a_max_accel_mps2 = 2.0;   ///< a_max,accel: the largest acceleration.
-  double a_min_brake_mps2 = 2.0;   ///< a_min,brake: the gentlest braking a follower is guaranteed to apply.
-  double a_max_brake_mps2 = 6.0;   ///< a_max,brake: the hardest braking any vehicle can apply.
-  double rho_s = 0.1;              ///< rho: reaction time lag of an automated vehicle.
-  double rho_human_s = 1.0;        ///< rho_human: reaction time lag of a human driver.
-  double v_max_mps = 30.0;         ///< v_max: the lane's speed limit.
+  double vehicle_length_m = 5.0;  ///< l_vehicle: every vehicle has the same size (A3).
+  double a_max_accel_mps2 = 2.0;  ///< a_max,accel: the largest acceleration.
+  double a_min_brake_mps2 = 2.0;  ///< a_min,brake: the gentlest braking a follower is guaranteed to apply.
+  double a_max_brake_mps2 = 6.0;  ///< a_max,brake: the hardest braking any vehicle can apply.
+  double rho_s = 0.1;             ///< rho: reaction time lag of an automated vehicle.
+  double rho_human_s = 1.0;       ///< rho_human: reaction time lag of a human driver.
+  double v_max_mps = 30.0;        ///< v_max: the lane's speed limit.
   Duration feedback_window = std::chrono::seconds{3};  ///< Section 3.5.2: how long V_ego waits for V_f2's answer.
 
   // --- This project's choices (docs/experiments.md gives the reasons) -----------------------------------------------

@@ -17,13 +17,9 @@ using Time = std::chrono::nanoseconds;
 using Duration = std::chrono::nanoseconds;
 
 /// @return t in seconds.
-constexpr double to_seconds(Duration t) noexcept {
-  return static_cast<double>(t.count()) * 1e-9;
-}
+constexpr double to_seconds(Duration t) noexcept { return static_cast<double>(t.count()) * 1e-9; }
 
 /// @return s seconds, rounded to the nearest nanosecond. s must be finite.
-inline Duration from_seconds(double s) noexcept {
-  return Duration{static_cast<std::int64_t>(std::llround(s * 1e9))};
-}
+inline Duration from_seconds(double s) noexcept { return Duration{static_cast<std::int64_t>(std::llround(s * 1e9))}; }
 
 }  // namespace row

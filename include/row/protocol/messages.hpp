@@ -61,10 +61,10 @@ enum class Decision : std::uint8_t { consent = 0, reject = 1 };
 /// Why a responder rejected. Sent on the wire as a number.
 enum class RejectReason : std::uint8_t {
   none = 0,
-  unsafe_gap = 1,        ///< The requester is inside the responder's forbidden area.
-  policy = 2,            ///< The responder chose not to yield (for example a probabilistic responder).
-  busy = 3,              ///< The area is already granted to another vehicle.
-  bad_request = 4,       ///< A field of the request is invalid.
+  unsafe_gap = 1,   ///< The requester is inside the responder's forbidden area.
+  policy = 2,       ///< The responder chose not to yield (for example a probabilistic responder).
+  busy = 3,         ///< The area is already granted to another vehicle.
+  bad_request = 4,  ///< A field of the request is invalid.
 };
 
 /// Topic "row_merge_response": V_f2's answer.
@@ -86,20 +86,20 @@ inline constexpr MergePhase last_merge_phase = MergePhase::declined;
 /// Why a merge phase was reported; see docs/protocol.md.
 enum class StatusReason : std::uint8_t {
   none = 0,
-  direct_gap = 1,         ///< started: Eq 2 held, no negotiation needed.
-  consented = 2,          ///< started: f2 consented explicitly or implicitly.
-  acquiesced = 3,         ///< started: the feedback window passed in silence with f2 alive and not accelerating.
-  rss_gap = 4,            ///< started: the RSS rule held.
-  f2_accelerated = 5,     ///< returned/aborted: Section 6.2.1.
-  intrusion = 6,          ///< returned/aborted: another vehicle entered the area (Section 6.2.2).
-  peer_lost = 7,          ///< aborted: f2's state stream stopped.
-  space_ahead_lost = 8,   ///< returned/aborted: the space ahead no longer fits (type 6).
-  gave_up = 9,            ///< aborted: the merging vehicle gave up (time budget, scenario end).
-  lane_reached = 10,      ///< completed.
-  rejected = 11,          ///< declined: f2 rejected, explicitly or by accelerating.
-  yielded = 12,           ///< declined: another merging vehicle holds the right-of-way (FCFS, Section 6.1.3).
-  contended = 13,         ///< declined: three or more vehicles want the area; given up for now (Section 6.1).
-  gap_lost = 14,          ///< declined: the gap no longer met Eq 3 during the window (or f2 changed).
+  direct_gap = 1,        ///< started: Eq 2 held, no negotiation needed.
+  consented = 2,         ///< started: f2 consented explicitly or implicitly.
+  acquiesced = 3,        ///< started: the feedback window passed in silence with f2 alive and not accelerating.
+  rss_gap = 4,           ///< started: the RSS rule held.
+  f2_accelerated = 5,    ///< returned/aborted: Section 6.2.1.
+  intrusion = 6,         ///< returned/aborted: another vehicle entered the area (Section 6.2.2).
+  peer_lost = 7,         ///< aborted: f2's state stream stopped.
+  space_ahead_lost = 8,  ///< returned/aborted: the space ahead no longer fits (type 6).
+  gave_up = 9,           ///< aborted: the merging vehicle gave up (time budget, scenario end).
+  lane_reached = 10,     ///< completed.
+  rejected = 11,         ///< declined: f2 rejected, explicitly or by accelerating.
+  yielded = 12,          ///< declined: another merging vehicle holds the right-of-way (FCFS, Section 6.1.3).
+  contended = 13,        ///< declined: three or more vehicles want the area; given up for now (Section 6.1).
+  gap_lost = 14,         ///< declined: the gap no longer met Eq 3 during the window (or f2 changed).
 };
 inline constexpr StatusReason last_status_reason = StatusReason::gap_lost;
 
@@ -138,7 +138,8 @@ bool operator==(const ClockTick& a, const ClockTick& b) noexcept;
 bool operator==(const StepReport& a, const StepReport& b) noexcept;
 
 /// Any message of the protocol.
-using Message = std::variant<VehicleState, MergeIntent, MergeRequest, MergeResponse, MergeStatus, ClockTick, StepReport>;
+using Message =
+    std::variant<VehicleState, MergeIntent, MergeRequest, MergeResponse, MergeStatus, ClockTick, StepReport>;
 
 /// The topics, in the order of Message's alternatives.
 enum class Topic : std::uint8_t {

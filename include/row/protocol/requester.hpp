@@ -43,17 +43,17 @@ const char* to_string(SessionEnd e) noexcept;
 /// What V_ego currently knows about V_f2's behaviour, from its state stream. Supplied on every call that may end the
 /// session, so the safety rule is judged with the facts of that instant.
 struct ResponderObservation {
-  bool stream_fresh = false;   ///< f2's newest state is younger than Params::state_freshness and not lost
-  bool accelerating = false;   ///< a_f2 > tolerance
-  bool decelerating = false;   ///< a_f2 < -tolerance
+  bool stream_fresh = false;  ///< f2's newest state is younger than Params::state_freshness and not lost
+  bool accelerating = false;  ///< a_f2 > tolerance
+  bool decelerating = false;  ///< a_f2 < -tolerance
 };
 
 /// How an incoming response was handled.
 enum class ResponseHandling : std::uint8_t {
-  accepted = 0,    ///< it ended the session
-  unknown,         ///< its request id is not this session's
-  wrong_sender,    ///< it did not come from the addressed f2 (or was not addressed to us)
-  late,            ///< the session had already ended (window closed or answered): ignored
+  accepted = 0,  ///< it ended the session
+  unknown,       ///< its request id is not this session's
+  wrong_sender,  ///< it did not come from the addressed f2 (or was not addressed to us)
+  late,          ///< the session had already ended (window closed or answered): ignored
 };
 const char* to_string(ResponseHandling h) noexcept;
 

@@ -82,9 +82,9 @@ class HumanLikeResponder final : public ResponderPolicy {
 /// Counters of the responder endpoint.
 struct ResponderStats {
   std::uint64_t answered = 0;
-  std::uint64_t duplicates = 0;           ///< requests seen before, answered again with the same answer
-  std::uint64_t not_addressed = 0;        ///< requests to another vehicle, ignored
-  std::uint64_t busy = 0;                 ///< rejected because the area was granted to another vehicle
+  std::uint64_t duplicates = 0;     ///< requests seen before, answered again with the same answer
+  std::uint64_t not_addressed = 0;  ///< requests to another vehicle, ignored
+  std::uint64_t busy = 0;           ///< rejected because the area was granted to another vehicle
 };
 
 class ResponderEndpoint {

@@ -15,16 +15,16 @@
 namespace row {
 
 enum class Refusal : std::uint8_t {
-  bad_id = 0,        ///< A vehicle id is empty, too long, or has a character outside [A-Za-z0-9_-].
-  not_finite,        ///< A number is NaN or infinite.
-  out_of_range,      ///< A number is outside its physical range (speed, acceleration, position, progress).
-  unknown_lane,      ///< A lane index is outside [0, lane_count).
-  unknown_enum,      ///< An enumeration octet has no meaning (decision, reason, phase).
-  bad_version,       ///< A negotiation message of another protocol version.
-  stamp_in_future,   ///< A time stamp further ahead of the receiver's time than max_future.
-  stamp_too_old,     ///< A time stamp further behind the receiver's time than max_age.
-  self_addressed,    ///< A request or response whose sender and addressee are the same vehicle.
-  wrong_partition,   ///< A sample whose sender is not the DDS partition it was published in (BackendConfig::partition).
+  bad_id = 0,       ///< A vehicle id is empty, too long, or has a character outside [A-Za-z0-9_-].
+  not_finite,       ///< A number is NaN or infinite.
+  out_of_range,     ///< A number is outside its physical range (speed, acceleration, position, progress).
+  unknown_lane,     ///< A lane index is outside [0, lane_count).
+  unknown_enum,     ///< An enumeration octet has no meaning (decision, reason, phase).
+  bad_version,      ///< A negotiation message of another protocol version.
+  stamp_in_future,  ///< A time stamp further ahead of the receiver's time than max_future.
+  stamp_too_old,    ///< A time stamp further behind the receiver's time than max_age.
+  self_addressed,   ///< A request or response whose sender and addressee are the same vehicle.
+  wrong_partition,  ///< A sample whose sender is not the DDS partition it was published in (BackendConfig::partition).
 };
 inline constexpr std::size_t refusal_count = 10;
 
@@ -33,10 +33,10 @@ const char* to_string(Refusal r) noexcept;
 
 /// The ranges a sample must lie in. Defaults are physical bounds for road vehicles, wider than any scenario's.
 struct ValidationLimits {
-  LaneIndex lane_count = 4;             ///< Lanes L0 .. L(lane_count-1); Fig 11 has four.
-  double max_speed_mps = 60.0;          ///< Twice the paper's v_max.
-  double max_abs_accel_mps2 = 20.0;     ///< Beyond any tyre's grip.
-  double max_abs_position_m = 1.0e7;    ///< 10,000 km of road.
+  LaneIndex lane_count = 4;           ///< Lanes L0 .. L(lane_count-1); Fig 11 has four.
+  double max_speed_mps = 60.0;        ///< Twice the paper's v_max.
+  double max_abs_accel_mps2 = 20.0;   ///< Beyond any tyre's grip.
+  double max_abs_position_m = 1.0e7;  ///< 10,000 km of road.
   double max_abs_gap_m = 1.0e7;
   Duration max_future = std::chrono::seconds{2};  ///< Clock skew tolerated between hosts.
   Duration max_age = std::chrono::seconds{60};

@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "row/model/params.hpp"
-#include "row/vehicle/vehicle.hpp"
 #include "row/protocol/channel_faults.hpp"
+#include "row/vehicle/vehicle.hpp"
 
 namespace row::scenario {
 
@@ -58,7 +58,7 @@ struct Plan {
   int domain_id = 0;
   Params params;
   std::vector<PlannedVehicle> vehicles;  ///< placed vehicles first, then generated traffic
-  ChannelFaults channel_faults;  ///< at every receiver's seam
+  ChannelFaults channel_faults;          ///< at every receiver's seam
   Expectations expect;
 };
 
@@ -78,8 +78,8 @@ using PlanOrProblems = std::variant<Plan, std::vector<Problem>>;
 struct Overrides {
   std::optional<std::string> vendor;
   std::optional<std::uint64_t> seed;
-  std::optional<std::size_t> vehicles;   ///< cap on the number of vehicles (generated traffic is cut first)
-  std::optional<double> flow_veh_h;      ///< replaces the flow of every traffic block
+  std::optional<std::size_t> vehicles;  ///< cap on the number of vehicles (generated traffic is cut first)
+  std::optional<double> flow_veh_h;     ///< replaces the flow of every traffic block
   std::optional<double> until_s;
 };
 

@@ -43,9 +43,9 @@ struct FailureTrialSetup {
   double consent_probability = 1.0;
   double ego_speed_mps = 20.0;  ///< v_ego (Section 5.1)
   // The fault (Section 6.3): drawn per trial by draw_failure, or set by hand.
-  double f2_speed_mps = 20.0;   ///< the target lane's speed, so f2's initial speed ([10, 25] m/s)
-  double accel_start_s = 0.0;   ///< after the ego's move starts ([0, 4] s)
-  double accel_mps2 = 2.0;      ///< f2's wrong acceleration ([0, 2] m/s^2), up to up_to_speed_mps
+  double f2_speed_mps = 20.0;  ///< the target lane's speed, so f2's initial speed ([10, 25] m/s)
+  double accel_start_s = 0.0;  ///< after the ego's move starts ([0, 4] s)
+  double accel_mps2 = 2.0;     ///< f2's wrong acceleration ([0, 2] m/s^2), up to up_to_speed_mps
   double up_to_speed_mps = 30.0;
   ChannelFaults channel_faults;
 };

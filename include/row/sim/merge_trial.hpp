@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "row/vehicle/strategy.hpp"
 #include "row/sim/world.hpp"
+#include "row/vehicle/strategy.hpp"
 
 namespace row::sim {
 
@@ -28,7 +28,7 @@ struct MergeTrialSetup {
 
 struct MergeTrialResult {
   bool completed = false;
-  double time_cost_s = 0.0;       ///< from the start to the target lane reached, or the cap
+  double time_cost_s = 0.0;  ///< from the start to the target lane reached, or the cap
   MergeStats stats;
   Stage final_stage = Stage::longitudinal_adjustment;
   std::vector<Collision> collisions;

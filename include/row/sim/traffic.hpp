@@ -11,11 +11,11 @@ namespace row::sim {
 
 struct TrafficSpec {
   LaneIndex lane = 2;
-  double flow_veh_h = 1200.0;     ///< lambda
-  double sigma = 0.8;             ///< log-normal scale (Section 5.1)
-  double speed_mps = 20.0;        ///< v_L2
-  double from_m = -1000.0;        ///< rearmost position to fill
-  double to_m = 300.0;            ///< foremost position to fill
+  double flow_veh_h = 1200.0;  ///< lambda
+  double sigma = 0.8;          ///< log-normal scale (Section 5.1)
+  double speed_mps = 20.0;     ///< v_L2
+  double from_m = -1000.0;     ///< rearmost position to fill
+  double to_m = 300.0;         ///< foremost position to fill
   ResponderKind responder = ResponderKind::probabilistic;
   double consent_probability = 1.0;
   const char* id_prefix = "t";

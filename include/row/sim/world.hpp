@@ -14,10 +14,10 @@
 #include <memory>
 #include <vector>
 
-#include "row/vehicle/referee.hpp"
-#include "row/vehicle/vehicle.hpp"
 #include "row/protocol/channel_faults.hpp"
 #include "row/protocol/validation.hpp"
+#include "row/vehicle/referee.hpp"
+#include "row/vehicle/vehicle.hpp"
 
 namespace row::sim {
 

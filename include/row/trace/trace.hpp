@@ -30,8 +30,8 @@
 #include <vector>
 
 #include "row/model/params.hpp"
-#include "row/vehicle/vehicle.hpp"
 #include "row/protocol/messages.hpp"
+#include "row/vehicle/vehicle.hpp"
 
 namespace row::trace {
 
@@ -149,7 +149,7 @@ class TraceWriter {
   std::string path_;
   std::unique_ptr<std::ofstream> out_;
   std::unique_ptr<codec::RunCheck> run_;  ///< from the header on
-  std::string pending_;  ///< records written since the last flush
+  std::string pending_;                   ///< records written since the last flush
   Phase phase_ = Phase::header;
   std::size_t entries_ = 0;
 };

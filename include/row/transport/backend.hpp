@@ -9,8 +9,8 @@
 /// Threading: write() may be called from any thread; the vendor's listener threads push into the queue.
 
 #include <chrono>
-#include <cstdint>
 #include <condition_variable>
+#include <cstdint>
 #include <deque>
 #include <functional>
 #include <memory>
@@ -100,23 +100,23 @@ struct SecurityFiles {
   std::string permissions;           ///< this participant's permissions, signed (S/MIME)
   /// @return true when any file is named (the backend then checks that all are).
   bool enabled() const noexcept {
-    return !identity_ca.empty() || !identity_certificate.empty() || !private_key.empty() ||
-           !permissions_ca.empty() || !governance.empty() || !permissions.empty();
+    return !identity_ca.empty() || !identity_certificate.empty() || !private_key.empty() || !permissions_ca.empty() ||
+           !governance.empty() || !permissions.empty();
   }
 };
 
 struct BackendConfig {
-  int domain_id = 0;                   ///< DDS domain; tests use one of their own each.
-  std::string participant_name;        ///< Usually the vehicle id; shown in vendor diagnostics.
-  std::string vendor_config_file;      ///< A vendor XML file; empty: the shipped loopback-only default.
+  int domain_id = 0;               ///< DDS domain; tests use one of their own each.
+  std::string participant_name;    ///< Usually the vehicle id; shown in vendor diagnostics.
+  std::string vendor_config_file;  ///< A vendor XML file; empty: the shipped loopback-only default.
   /// A vendor XML document itself (network_config.hpp writes it from `--network`); when set it is used instead
   /// of vendor_config_file and of the shipped default.
   std::string vendor_config_text;
-  std::vector<Topic> subscriptions;    ///< Topics to read; empty: every topic.
+  std::vector<Topic> subscriptions;  ///< Topics to read; empty: every topic.
   /// Writer liveliness lease on the vehicle_state topic: a peer whose process dies or freezes is reported lost
   /// (PeerEvent{alive=false}) within about this time.
   std::chrono::milliseconds liveliness_lease{1000};
-  std::int32_t max_instances = 512;    ///< Resource limit per keyed topic (vehicles). Fast DDS defaults to 10.
+  std::int32_t max_instances = 512;  ///< Resource limit per keyed topic (vehicles). Fast DDS defaults to 10.
   /// The DDS partition every writer of this backend publishes in; empty: the default partition (and no check).
   /// When set (a vehicle's own id), readers subscribe with the partition "*" and each received sample carries its
   /// writer's partition (Received::partition), so that Transport::drain refuses a sample whose sender is not that

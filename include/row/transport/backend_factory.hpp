@@ -27,8 +27,8 @@ namespace row::transport {
 /// @return the backend, or an Error: invalid_argument (unknown vendor, bad config), not_supported (vendor not built
 ///         in), unavailable / vendor_error (the vendor failed to create its entities; the message says why).
 /// Allocates; thread-safe.
-BackendOrError make_backend(std::string_view vendor, const BackendConfig& config,
-                            std::shared_ptr<IncomingQueue> queue, std::shared_ptr<InprocBus> bus = nullptr);
+BackendOrError make_backend(std::string_view vendor, const BackendConfig& config, std::shared_ptr<IncomingQueue> queue,
+                            std::shared_ptr<InprocBus> bus = nullptr);
 
 /// @return the vendors built into this binary, e.g. {"inproc", "cyclonedds", "fastdds"}.
 std::vector<std::string_view> available_vendors();

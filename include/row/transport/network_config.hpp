@@ -41,10 +41,10 @@ namespace row::transport {
 struct NetworkSettings {
   enum class Kind { loopback, interface, peers, discovery_server };
   Kind kind = Kind::loopback;
-  std::string interface;            ///< every kind but loopback: the one interface used
-  std::vector<std::string> peers;   ///< peers: the hosts' IPv4 addresses, in the order given
-  std::string server_address;       ///< discovery_server: the server's IPv4 address
-  std::uint16_t server_port = 0;    ///< discovery_server: its UDP port
+  std::string interface;           ///< every kind but loopback: the one interface used
+  std::vector<std::string> peers;  ///< peers: the hosts' IPv4 addresses, in the order given
+  std::string server_address;      ///< discovery_server: the server's IPv4 address
+  std::uint16_t server_port = 0;   ///< discovery_server: its UDP port
 };
 
 /// Participant indices (Cyclone) and participant ids (Fast DDS) probed at each peer address in `peers` mode: at

@@ -18,17 +18,17 @@
 #include <variant>
 #include <vector>
 
+#include "row/protocol/validation.hpp"
 #include "row/transport/backend.hpp"
 #include "row/transport/inproc.hpp"
-#include "row/protocol/validation.hpp"
 
 namespace row::transport {
 
 struct TransportStats {
   std::array<std::uint64_t, topic_count> sent{};
-  std::array<std::uint64_t, topic_count> received{};       ///< accepted by validation
-  std::array<std::uint64_t, refusal_count> refused{};      ///< incoming samples refused, by reason
-  std::uint64_t refused_outgoing = 0;                       ///< publish() calls refused by validation
+  std::array<std::uint64_t, topic_count> received{};   ///< accepted by validation
+  std::array<std::uint64_t, refusal_count> refused{};  ///< incoming samples refused, by reason
+  std::uint64_t refused_outgoing = 0;                  ///< publish() calls refused by validation
   std::uint64_t peer_events = 0;
   std::uint64_t refused_total() const noexcept;
 };

@@ -9,8 +9,8 @@
 #include <optional>
 #include <vector>
 
-#include "row/vehicle/perception.hpp"
 #include "row/vehicle/fault_setup.hpp"
+#include "row/vehicle/perception.hpp"
 
 namespace row {
 

@@ -47,12 +47,12 @@ std::optional<FaultKind> fault_kind_from(std::string_view name) noexcept;
 
 struct FaultSetup {
   FaultKind kind = FaultKind::none;
-  Duration start_after{};           ///< delay after the trigger (see each kind)
-  double accel_mps2 = 2.0;          ///< accelerate_after_consent, close_in_early
-  double up_to_speed_mps = 30.0;    ///< accelerate_after_consent, close_in_early
-  LaneIndex target_lane = 0;        ///< merge_without_negotiation
+  Duration start_after{};                           ///< delay after the trigger (see each kind)
+  double accel_mps2 = 2.0;                          ///< accelerate_after_consent, close_in_early
+  double up_to_speed_mps = 30.0;                    ///< accelerate_after_consent, close_in_early
+  LaneIndex target_lane = 0;                        ///< merge_without_negotiation
   Duration delay = std::chrono::milliseconds{500};  ///< late_answers: after the window's end
-  bool forge = false;               ///< impersonate
+  bool forge = false;                               ///< impersonate
   bool any() const noexcept { return kind != FaultKind::none; }
 };
 

@@ -33,16 +33,17 @@ using IntentBoard = std::map<VehicleId, MergeIntent>;
 bool precedes(const MergeIntent& a, const MergeIntent& b) noexcept;
 
 /// @return true when `a` (at `sa`) holds the right-of-way over `b` (at `sb`), both contending (file comment).
-bool holds_priority(const MergeIntent& a, const VehicleState& sa, const MergeIntent& b, const VehicleState& sb) noexcept;
+bool holds_priority(const MergeIntent& a, const VehicleState& sa, const MergeIntent& b,
+                    const VehicleState& sb) noexcept;
 
 /// @return true when `a` (at state `sa`) and `b` (at `sb`) contend for one area (see the file comment).
 bool contend(const MergeIntent& a, const VehicleState& sa, const MergeIntent& b, const VehicleState& sb,
              const Params& p) noexcept;
 
 enum class FcfsOutcome : std::uint8_t {
-  clear = 0,   ///< nobody contends, or the ego is first among two
-  yield,       ///< one other vehicle contends and holds the right-of-way
-  contended,   ///< three or more contend: give up for now
+  clear = 0,  ///< nobody contends, or the ego is first among two
+  yield,      ///< one other vehicle contends and holds the right-of-way
+  contended,  ///< three or more contend: give up for now
 };
 const char* to_string(FcfsOutcome o) noexcept;
 

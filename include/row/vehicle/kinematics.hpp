@@ -26,9 +26,9 @@ LongitudinalState advance(const LongitudinalState& x, double a_mps2, double dt_s
 
 /// What the strategy asks of the lateral motion in one step.
 enum class LateralCommand : std::uint8_t {
-  keep = 0,      ///< stay in the lane (or continue a move in progress)
-  start = 1,     ///< start moving towards the target lane
-  return_ = 2,   ///< move back to the origin lane
+  keep = 0,     ///< stay in the lane (or continue a move in progress)
+  start = 1,    ///< start moving towards the target lane
+  return_ = 2,  ///< move back to the origin lane
 };
 
 /// Lateral position: lane, target lane and progress 0..1 between their centres.

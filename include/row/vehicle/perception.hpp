@@ -8,8 +8,8 @@
 
 #include "row/model/gap_acceptance.hpp"
 #include "row/model/params.hpp"
-#include "row/vehicle/vehicle_map.hpp"
 #include "row/protocol/messages.hpp"
+#include "row/vehicle/vehicle_map.hpp"
 
 namespace row {
 
@@ -53,8 +53,9 @@ class Perception : public VehicleMap<Perceived> {
     Base::clear();
   }
 
-  /// @return the lane index, sorted by (lane, position, item): a slot per vehicle, a second during a move; or null when a position is
-  /// not finite (then no order by position exists and find_neighbours walks the map). Allocates when rebuilt.
+  /// @return the lane index, sorted by (lane, position, item): a slot per vehicle, a second during a move; or null when
+  /// a position is not finite (then no order by position exists and find_neighbours walks the map). Allocates when
+  /// rebuilt.
   const std::vector<LaneSlot>* lane_index() const;
 
  private:

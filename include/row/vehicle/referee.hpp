@@ -33,10 +33,10 @@
 #include <string>
 #include <vector>
 
-#include "row/vehicle/fcfs.hpp"
 #include "row/model/params.hpp"
-#include "row/vehicle/vehicle_map.hpp"
 #include "row/protocol/messages.hpp"
+#include "row/vehicle/fcfs.hpp"
+#include "row/vehicle/vehicle_map.hpp"
 
 namespace row {
 
@@ -106,21 +106,21 @@ class Referee {
   void add(Violation v);
 
   Params params_;
-  VehicleMap<VehicleState> previous_;                         // states at the previous judge()
+  VehicleMap<VehicleState> previous_;                              // states at the previous judge()
   std::map<std::pair<VehicleId, RequestId>, VehicleId> requests_;  // (requester, id) -> addressee
-  std::map<VehicleId, VehicleId> granted_;                     // responder -> grantee (explicit or silent)
-  std::set<std::pair<VehicleId, RequestId>> rejected_;         // requests their addressee rejected explicitly
-  std::map<VehicleId, MergeStatus> started_;                   // newest started status per vehicle
-  std::map<VehicleId, MergeIntent> intents_;                   // newest intent per vehicle
-  std::map<VehicleId, Time> move_started_at_;                  // when each vehicle's newest lateral move began
-  std::set<std::pair<VehicleId, VehicleId>> collided_;         // pairs already reported
+  std::map<VehicleId, VehicleId> granted_;                         // responder -> grantee (explicit or silent)
+  std::set<std::pair<VehicleId, RequestId>> rejected_;             // requests their addressee rejected explicitly
+  std::map<VehicleId, MergeStatus> started_;                       // newest started status per vehicle
+  std::map<VehicleId, MergeIntent> intents_;                       // newest intent per vehicle
+  std::map<VehicleId, Time> move_started_at_;                      // when each vehicle's newest lateral move began
+  std::set<std::pair<VehicleId, VehicleId>> collided_;             // pairs already reported
   std::set<std::tuple<VehicleId, VehicleId, ViolationKind>> reported_;
   std::vector<Violation> violations_;
   std::vector<JudgedCollision> collisions_;
   std::vector<Collision> now_colliding_;
-  std::set<VehicleId> lost_ids_;                                // vehicle_lost(), with a known last state or not
-  std::map<VehicleId, VehicleState> lost_;                      // last judged state of each lost vehicle
-  std::vector<const VehicleId*> ids_scratch_;                   // all_distinct_and_present(), kept to reuse its memory
+  std::set<VehicleId> lost_ids_;               // vehicle_lost(), with a known last state or not
+  std::map<VehicleId, VehicleState> lost_;     // last judged state of each lost vehicle
+  std::vector<const VehicleId*> ids_scratch_;  // all_distinct_and_present(), kept to reuse its memory
   // The ids of the last judge() that all_distinct_and_present() passed, in their order, and the rank of each in
   // previous_: the next judge() of the same vehicles in the same order (every step of a run) needs no sort, and
   // updates previous_ by rank.

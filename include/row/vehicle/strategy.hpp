@@ -21,9 +21,9 @@
 #include <set>
 #include <vector>
 
+#include "row/protocol/requester.hpp"
 #include "row/vehicle/kinematics.hpp"
 #include "row/vehicle/perception.hpp"
-#include "row/protocol/requester.hpp"
 
 namespace row {
 
@@ -59,10 +59,10 @@ struct MergeStats {
 struct StrategyInput {
   Time now{};
   double dt_s = 0.1;
-  const VehicleState* ego = nullptr;       ///< the ego's state at `now`
-  const Perception* perceived = nullptr;   ///< the others at `now`
-  std::vector<MergeResponse> responses;    ///< responses received since the previous step
-  std::vector<MergeIntent> intents;        ///< other vehicles' turn signals (for FCFS)
+  const VehicleState* ego = nullptr;      ///< the ego's state at `now`
+  const Perception* perceived = nullptr;  ///< the others at `now`
+  std::vector<MergeResponse> responses;   ///< responses received since the previous step
+  std::vector<MergeIntent> intents;       ///< other vehicles' turn signals (for FCFS)
 };
 
 struct StrategyOutput {

@@ -11,12 +11,12 @@
 #include <optional>
 #include <vector>
 
+#include "row/model/random.hpp"
+#include "row/protocol/responder.hpp"
+#include "row/vehicle/fault_agent.hpp"
 #include "row/vehicle/kinematics.hpp"
 #include "row/vehicle/perception.hpp"
-#include "row/model/random.hpp"
 #include "row/vehicle/strategy.hpp"
-#include "row/vehicle/fault_agent.hpp"
-#include "row/protocol/responder.hpp"
 
 namespace row {
 

@@ -41,9 +41,8 @@ Error allocation_error(const char* what) {
 /// @return std::nullopt when usable, otherwise Error{invalid_argument} naming the bad field.
 std::optional<Error> check_config(const BackendConfig& config) {
   if (config.domain_id < 0 || config.domain_id > max_domain_id) {
-    return Error{Status::invalid_argument,
-                 "cyclonedds: domain_id " + std::to_string(config.domain_id) + " is outside 0.." +
-                     std::to_string(max_domain_id)};
+    return Error{Status::invalid_argument, "cyclonedds: domain_id " + std::to_string(config.domain_id) +
+                                               " is outside 0.." + std::to_string(max_domain_id)};
   }
   if (config.max_instances <= 0) {
     return Error{Status::invalid_argument, "cyclonedds: max_instances must be positive"};
@@ -93,8 +92,8 @@ class CycloneBackend final : public Backend {
     if (!participant_qos) {
       return allocation_error("participant QoS");
     }
-    participant_ = dds_create_participant(static_cast<dds_domainid_t>(config.domain_id), participant_qos.get(),
-                                          nullptr);
+    participant_ =
+        dds_create_participant(static_cast<dds_domainid_t>(config.domain_id), participant_qos.get(), nullptr);
     if (participant_ < 0) {
       const dds_return_t rc = participant_;
       participant_ = 0;
@@ -280,7 +279,7 @@ class CycloneBackend final : public Backend {
   bool segmented_ = false;
   std::mutex segment_mutex_;  // guards the members below
   std::optional<std::int32_t> segment_;
-  bool readers_pending_ = false;  // the last move did not make every reader of its range
+  bool readers_pending_ = false;                        // the last move did not make every reader of its range
   std::map<std::int32_t, dds_entity_t> state_writers_;  // segment -> its vehicle_state writer
   std::map<std::int32_t, int> retiring_;                // segment left -> samples before its writer is deleted
   std::map<std::int32_t, SegmentReader> state_readers_;

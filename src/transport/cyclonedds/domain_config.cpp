@@ -13,8 +13,8 @@ std::variant<std::string, Error> domain_config_xml(const BackendConfig& config) 
   }
   auto text = io::read_input(config.vendor_config_file, io::max_vendor_xml_bytes);
   if (auto* e = std::get_if<io::InputError>(&text)) {
-    return Error{Status::invalid_argument, "cyclonedds: cannot read the vendor config file '" +
-                                               config.vendor_config_file + "': " + e->reason};
+    return Error{Status::invalid_argument,
+                 "cyclonedds: cannot read the vendor config file '" + config.vendor_config_file + "': " + e->reason};
   }
   std::string xml = std::get<std::string>(std::move(text));
   if (xml.find_first_not_of(" \t\r\n") == std::string::npos) {

@@ -68,9 +68,8 @@ std::variant<DomainLease, Error> acquire_domain(int domain_id, const std::string
   const auto it = r.domains.find(domain_id);
   if (it != r.domains.end()) {
     if (it->second.xml != xml) {
-      return Error{Status::invalid_argument,
-                   "cyclonedds: domain " + std::to_string(domain_id) +
-                       " already exists in this process with a different configuration"};
+      return Error{Status::invalid_argument, "cyclonedds: domain " + std::to_string(domain_id) +
+                                                 " already exists in this process with a different configuration"};
     }
     ++it->second.leases;
     return DomainLease{domain_id};

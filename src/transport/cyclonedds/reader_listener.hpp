@@ -62,12 +62,12 @@ class ReaderListener {
 
   Topic topic_;
   std::shared_ptr<IncomingQueue> queue_;
-  std::mutex mutex_;                // guards alive_peers_ (callbacks may run on more than one Cyclone thread)
+  std::mutex mutex_;                 // guards alive_peers_ (callbacks may run on more than one Cyclone thread)
   std::set<VehicleId> alive_peers_;  // vehicle ids announced alive and not lost since
   bool partitioned_ = false;
   SegmentPeers* peers_ = nullptr;  // not null: a segment's reader; its peer events are aggregated there
   std::int32_t segment_ = 0;
-  std::mutex partition_mutex_;                                       // guards writer_partitions_
+  std::mutex partition_mutex_;                                      // guards writer_partitions_
   std::map<dds_instance_handle_t, std::string> writer_partitions_;  // publication handle -> its partition
 };
 

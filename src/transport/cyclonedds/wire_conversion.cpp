@@ -143,8 +143,8 @@ MergeResponse from_wire(const row_wire_MergeResponse& w) {
   v.from = copy(w.from_id);
   v.request_id = w.request_id;
   v.to = copy(w.to_id);
-  v.decision = static_cast<Decision>(w.decision);   // raw number: validation checks the range
-  v.reason = static_cast<RejectReason>(w.reason);   // raw number: validation checks the range
+  v.decision = static_cast<Decision>(w.decision);  // raw number: validation checks the range
+  v.reason = static_cast<RejectReason>(w.reason);  // raw number: validation checks the range
   v.sent_at = from_ns(w.sent_at_ns);
   return v;
 }
@@ -224,8 +224,6 @@ Message message_from_sample(Topic t, const void* sample) {
   return Message{};  // unreachable: the backend makes readers for the enumerators above only
 }
 
-VehicleId vehicle_state_key(const void* sample) {
-  return copy(static_cast<const row_wire_VehicleState*>(sample)->id);
-}
+VehicleId vehicle_state_key(const void* sample) { return copy(static_cast<const row_wire_VehicleState*>(sample)->id); }
 
 }  // namespace row::transport::cyclonedds

@@ -179,9 +179,9 @@ class FastddsBackend final : public Backend {
   bool subscribes_state_ = false;
   dds::Topic* state_topic_ = nullptr;  // the vehicle_state topic, when segmented
   SegmentPeers segment_peers_{queue_};
-  std::mutex segment_mutex_;           // guards the members below
+  std::mutex segment_mutex_;  // guards the members below
   std::optional<std::int32_t> segment_;
-  bool readers_pending_ = false;  // the last move did not make every reader of its range
+  bool readers_pending_ = false;                          // the last move did not make every reader of its range
   std::map<std::int32_t, SegmentWriter> state_writers_;   // segment -> its vehicle_state writer
   std::map<std::int32_t, int> retiring_;                  // segment left -> samples before its writer is deleted
   std::map<std::int32_t, SegmentReaders> state_readers_;  // segment read -> its readers
@@ -235,10 +235,10 @@ Status FastddsBackend::open_segment_readers(std::int32_t j) {
   if (r.subscriber == nullptr) return Status::vendor_error;
   dds::DataReader* reader = r.subscriber->create_datareader(state_topic_, reader_qos(Topic::vehicle_state, config_),
                                                             r.listener.get(), r.listener->status_mask());
-  dds::DataReader* watch = reader == nullptr ? nullptr
-                                             : r.subscriber->create_datareader(state_topic_, watch_reader_qos(config_),
-                                                                               r.listener.get(),
-                                                                               ReaderListener::watch_status_mask());
+  dds::DataReader* watch = reader == nullptr
+                               ? nullptr
+                               : r.subscriber->create_datareader(state_topic_, watch_reader_qos(config_),
+                                                                 r.listener.get(), ReaderListener::watch_status_mask());
   if (watch == nullptr) {
     close(r);
     return Status::vendor_error;
@@ -298,10 +298,10 @@ std::optional<Error> FastddsBackend::open(const BackendConfig& config,
       static_cast<dds::DomainId_t>(config.domain_id), participant_qos,
       config.partition.empty() ? nullptr : &partitions_, dds::StatusMask::none());
   if (participant_ == nullptr) {
-    return Error{Status::unavailable,
-                 "fastdds: could not create a participant on domain " + std::to_string(config.domain_id) +
-                     (config.security.enabled() ? " (DDS Security refused the identity, permissions or governance)"
-                                                : "")};
+    return Error{
+        Status::unavailable,
+        "fastdds: could not create a participant on domain " + std::to_string(config.domain_id) +
+            (config.security.enabled() ? " (DDS Security refused the identity, permissions or governance)" : "")};
   }
   // Partitions: writers publish in the backend's own partition, readers read every partition ("*").
   dds::PublisherQos publisher_qos = dds::PUBLISHER_QOS_DEFAULT;

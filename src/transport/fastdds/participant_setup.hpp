@@ -20,8 +20,8 @@ inline constexpr const char* participant_profile_name = "row_participant";
 /// `config.vendor_config_file` is empty (loaded into Fast DDS's process-wide profile registry once), otherwise from
 /// that file. Then sets the participant name to `config.participant_name` and gives a multicast initial peer
 /// without a port the domain's discovery multicast port (Fast DDS 2.9.1 would give it the unicast ports of the
-/// first participant ids, where nobody listens). With config.security, adds the DDS Security properties: builtin.PKI-DH,
-/// builtin.Access-Permissions and builtin.AES-GCM-GMAC with the files as file: URIs.
+/// first participant ids, where nobody listens). With config.security, adds the DDS Security properties:
+/// builtin.PKI-DH, builtin.Access-Permissions and builtin.AES-GCM-GMAC with the files as file: URIs.
 ///
 /// @return the participant QoS, or an Error: invalid_argument when the user's file does not load or defines no
 ///         profile "row_participant", or when the domain's ports would pass 65535 (Fast DDS would exit());

@@ -4,17 +4,17 @@
 /// vehicle_state it also turns into PeerEvents what shows a peer's state stream stopping: a missed deadline on the
 /// watch reader, a writer that left or lost its liveliness, a disposed or unregistered instance.
 
+#include <cstdint>
 #include <fastdds/dds/core/status/StatusMask.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/rtps/common/GuidPrefix_t.hpp>
-#include <cstdint>
 #include <memory>
 #include <mutex>
 
 #include "peer_tracker.hpp"
-#include "writer_partitions.hpp"
 #include "row/transport/backend.hpp"
 #include "row/transport/segments.hpp"
+#include "writer_partitions.hpp"
 
 namespace row::transport::fastdds {
 

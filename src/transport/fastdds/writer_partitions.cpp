@@ -1,7 +1,7 @@
 #include "writer_partitions.hpp"
 
-#include <cstring>
 #include <fastdds/rtps/builtin/data/WriterProxyData.h>
+#include <cstring>
 #include <utility>
 
 namespace row::transport::fastdds {
