@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "option_checks.hpp"
 #include "plan_options.hpp"
+#include "row/fleet/lockstep_supervisor.hpp"
 #include "row/fleet/vehicle_runner.hpp"
 #include "signals.hpp"
 
@@ -47,9 +48,6 @@ std::variant<std::unique_ptr<transport::Transport>, std::string> open_vehicle_tr
   return std::move(std::get<std::unique_ptr<transport::Transport>>(opened));
 }
 
-/// How long a secure Fast DDS vehicle tries to join with one participant before it starts over with a new one.
-constexpr std::chrono::milliseconds kSecureFastDdsRejoin{15000};
-
 /// The join of a real-time fleet (`--join`). With DDS Security on Fast DDS 2.9, two participants that start
 /// together sometimes never complete their handshake and never hear each other (docs/security.md, "Known issue"):
 /// such a vehicle, that has not heard every vehicle within 15 s, starts over with a new participant (`open`),
@@ -64,7 +62,7 @@ fleet::VehicleExit join(const VehicleOptions& options, const scenario::PlannedVe
   for (;;) {
     const auto left =
         std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
-    const auto attempt = may_rejoin ? std::min(left, kSecureFastDdsRejoin) : left;
+    const auto attempt = may_rejoin ? std::min(left, fleet::secure_fastdds_restart) : left;
     const fleet::VehicleExit result = runner->join_realtime(stop, why, std::max(attempt, std::chrono::milliseconds{1}));
     if (result != fleet::VehicleExit::clock_lost || !may_rejoin || runner->ready() || attempt >= left) {
       return result;

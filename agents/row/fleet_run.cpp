@@ -22,13 +22,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::string join(const std::vector<VehicleId>& ids, std::size_t most = 8) {
-  std::string out;
-  for (std::size_t i = 0; i < ids.size() && i < most; ++i) out += (i ? ", " : "") + ids[i];
-  if (ids.size() > most) out += ", ... (" + std::to_string(ids.size()) + " in all)";
-  return out;
-}
-
 void show_progress(fleet::Step done, fleet::Step last, const scenario::Plan& plan) {
   std::fprintf(stderr, "\r  step %lld/%lld  t = %6.1f s", static_cast<long long>(done + 1),
                static_cast<long long>(last), to_seconds(plan.step * (done + 1)));
@@ -85,10 +78,6 @@ std::vector<VehicleId> missing_from(const std::set<VehicleId>& ids, const std::s
   return missing;
 }
 
-/// How long a secure Fast DDS fleet waits for the join with one participant before it starts over with a new one
-/// (docs/security.md, "Known issue"); its vehicles do the same (row vehicle).
-constexpr std::chrono::milliseconds kSecureFastDdsRestart{15000};
-
 bool restarts_secure_fastdds(const scenario::Plan& plan, const FleetSettings& settings) {
   return settings.secure.has_value() && plan.vendor == "fastdds";
 }
@@ -102,13 +91,13 @@ std::optional<std::chrono::system_clock::time_point> await_realtime_join(
   std::vector<transport::Incoming> in;
   auto attempt_start = Clock::now();
   while (ready.size() < ids.size()) {
-    if (restarts_secure_fastdds(plan, settings) && Clock::now() - attempt_start > kSecureFastDdsRestart) {
+    if (restarts_secure_fastdds(plan, settings) && Clock::now() - attempt_start > fleet::secure_fastdds_restart) {
       // The fleet's participant may be half of a pair whose handshake never completes (docs/security.md, "Known
       // issue"): a new participant, a new watch (the vehicles' ready reports come again to it), the same bound.
       std::fprintf(stderr, "row fleet: starting over with a new participant: not ready after %lld ms from %s\n",
                    static_cast<long long>(
                        std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - attempt_start).count()),
-                   join(missing_from(ids, ready)).c_str());
+                   fleet::id_list(missing_from(ids, ready)).c_str());
       transport.reset();
       transport = reopen(result);
       if (!transport) return std::nullopt;
@@ -147,7 +136,7 @@ std::optional<std::chrono::system_clock::time_point> await_realtime_join(
     if (Clock::now() - started > settings.startup_bound) {
       result.end = FleetResult::End::stalled;
       result.why = "start-up: not ready within " + std::to_string(settings.startup_bound.count()) + " ms from " +
-                   join(missing_from(ids, ready));
+                   fleet::id_list(missing_from(ids, ready));
       return std::nullopt;
     }
   }
@@ -390,13 +379,13 @@ FleetResult run_part(const scenario::Plan& plan, const FleetSettings& settings, 
 /// vehicle not in the scenario or a late initial state to the watch for another run, the rest for release.
 void file_samples(const scenario::Plan& plan, const std::vector<transport::Incoming>& in,
                   fleet::LockstepSupervisor& run, fleet::ForeignRunWatch& watch, fleet::ForeignIds& foreign,
-                  Duration now, FleetResult& result) {
+                  FleetResult& result) {
   for (const auto& item : in) {
     const auto* m = std::get_if<Message>(&item);
     if (!m) continue;
     if (const auto* r = std::get_if<StepReport>(m)) {
       watch.on_report(*r);
-      run.on_report(*r, now);
+      run.on_report(*r);
     } else if (const auto* tick = std::get_if<ClockTick>(m)) {
       watch.on_tick(*tick);
     } else if (foreign.foreign(*m)) {
@@ -460,7 +449,7 @@ void run_lockstep(const scenario::Plan& plan, const FleetSettings& settings, con
     t.wait_for(std::chrono::milliseconds{20});
     in.clear();
     t.drain(now, in);
-    file_samples(plan, in, run, watch, foreign, elapsed(), result);
+    file_samples(plan, in, run, watch, foreign, result);
     if (refuse_foreign(watch, plan, t, result)) break;
     run.release([&](fleet::Step k, const std::vector<Message>& messages) {
       on_step(k, messages);

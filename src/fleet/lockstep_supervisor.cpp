@@ -9,15 +9,14 @@ std::string ms_text(Duration d) {
   return std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(d).count()) + " ms";
 }
 
-/// "a, b, c", at most `most` ids, then how many in all.
-std::string id_list(const std::vector<VehicleId>& ids, std::size_t most = 8) {
+}  // namespace
+
+std::string id_list(const std::vector<VehicleId>& ids, std::size_t most) {
   std::string out;
   for (std::size_t i = 0; i < ids.size() && i < most; ++i) out += (i ? ", " : "") + ids[i];
   if (ids.size() > most) out += ", ... (" + std::to_string(ids.size()) + " in all)";
   return out;
 }
-
-}  // namespace
 
 LockstepSupervisor::LockstepSupervisor(std::vector<VehicleId> vehicles, Duration step, Step last,
                                        SupervisorBounds bounds, Duration now)
@@ -28,10 +27,7 @@ LockstepSupervisor::LockstepSupervisor(std::vector<VehicleId> vehicles, Duration
       awaited_(master_.awaited()),
       awaited_since_(now) {}
 
-void LockstepSupervisor::on_report(const StepReport& report, Duration now) {
-  master_.on_report(report);
-  note_awaited(now);
-}
+void LockstepSupervisor::on_report(const StepReport& report) { master_.on_report(report); }
 
 std::size_t LockstepSupervisor::release(const std::function<void(Step, const std::vector<Message>&)>& on_step) {
   return observer_.release(master_, on_step);

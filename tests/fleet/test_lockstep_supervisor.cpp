@@ -35,7 +35,7 @@ struct ThreeVehicles {
   ThreeVehicles() {
     for (const char* id : {"a", "b", "c"}) {
       run.on_sample(initial(id));
-      run.on_report(StepReport{id, ready_report, 0}, Duration{0});
+      run.on_report(StepReport{id, ready_report, 0});
     }
     run.release([](Step, const std::vector<Message>&) {});
     const auto ticks = run.due_ticks(Duration{0});
@@ -43,12 +43,12 @@ struct ThreeVehicles {
     EXPECT_EQ(run.awaited(), 0);
   }
   /// `id` finished step k, having written one state (stamped at the step's end).
-  void step(const VehicleId& id, Step k, Duration now) {
+  void step(const VehicleId& id, Step k) {
     VehicleState s = initial(id);
     s.stamp = step_time(k + 1, kStep);
     s.seq = static_cast<std::uint64_t>(k + 1);
     run.on_sample(s);
-    run.on_report(StepReport{id, static_cast<std::uint64_t>(k + 1), 1}, now);
+    run.on_report(StepReport{id, static_cast<std::uint64_t>(k + 1), 1});
   }
 };
 
@@ -56,10 +56,10 @@ TEST(LockstepSupervisor, TickZeroOnlyWhenEveryVehicleIsReady) {
   LockstepSupervisor run({"a", "b"}, kStep, 10, bounds(), Duration{0});
   run.on_sample(initial("a"));
   run.on_sample(initial("b"));
-  run.on_report(StepReport{"a", ready_report, 0}, Duration{0});
+  run.on_report(StepReport{"a", ready_report, 0});
   run.release([](Step, const std::vector<Message>&) {});
   EXPECT_TRUE(run.due_ticks(milliseconds{10}).empty());
-  run.on_report(StepReport{"b", ready_report, 0}, milliseconds{20});
+  run.on_report(StepReport{"b", ready_report, 0});
   run.release([](Step, const std::vector<Message>&) {});
   const auto ticks = run.due_ticks(milliseconds{30});
   ASSERT_EQ(ticks.size(), 1u);
@@ -70,8 +70,8 @@ TEST(LockstepSupervisor, TickZeroOnlyWhenEveryVehicleIsReady) {
 
 TEST(LockstepSupervisor, ASilentVehicleIsLostAtTheLossBoundNotBefore) {
   ThreeVehicles r;
-  r.step("a", 0, milliseconds{50});
-  r.step("b", 0, milliseconds{60});                                 // c stays silent from here
+  r.step("a", 0);
+  r.step("b", 0);                                                   // c stays silent from here
   EXPECT_TRUE(r.run.on_deadline(milliseconds{5000}).lost.empty());  // exactly the bound: not yet
   const auto verdict = r.run.on_deadline(milliseconds{5001});
   ASSERT_EQ(verdict.lost.size(), 1u);
@@ -99,7 +99,7 @@ TEST(LockstepSupervisor, NobodyReportingIsAStallAtTheStepBoundAndNobodyIsLost) {
 
 TEST(LockstepSupervisor, AJoinThatDoesNotCompleteStallsAtTheStartUpBound) {
   LockstepSupervisor run({"a", "b"}, kStep, 10, bounds(), milliseconds{1000});
-  run.on_report(StepReport{"a", ready_report, 0}, milliseconds{1500});
+  run.on_report(StepReport{"a", ready_report, 0});
   EXPECT_TRUE(run.on_deadline(milliseconds{21000}).lost.empty());  // nobody is lost while joining
   EXPECT_FALSE(run.on_deadline(milliseconds{21000}).stalled);
   const auto verdict = run.on_deadline(milliseconds{21001});
@@ -110,8 +110,8 @@ TEST(LockstepSupervisor, AJoinThatDoesNotCompleteStallsAtTheStartUpBound) {
 
 TEST(LockstepSupervisor, ACrashedVehicleIsLostAndTheRunGoesOnWithoutIt) {
   ThreeVehicles r;
-  r.step("a", 0, milliseconds{50});
-  r.step("c", 0, milliseconds{55});
+  r.step("a", 0);
+  r.step("c", 0);
   const auto l = r.run.on_exit("b", "killed by signal 9");
   ASSERT_TRUE(l);
   EXPECT_EQ(l->id, "b");
@@ -126,12 +126,12 @@ TEST(LockstepSupervisor, ACrashedVehicleIsLostAndTheRunGoesOnWithoutIt) {
 
 TEST(LockstepSupervisor, AVehicleThatExitsAfterReportingLeavesFromTheNextStep) {
   ThreeVehicles r;
-  r.step("a", 0, milliseconds{50});
-  r.step("b", 0, milliseconds{50});
+  r.step("a", 0);
+  r.step("b", 0);
   const auto l = r.run.on_exit("b", "exited with code 3");
   ASSERT_TRUE(l);
   EXPECT_EQ(l->step, 1);  // its step 0 counts
-  r.step("c", 0, milliseconds{70});
+  r.step("c", 0);
   r.run.release([](Step, const std::vector<Message>&) {});
   const auto ticks = r.run.due_ticks(milliseconds{80});
   ASSERT_EQ(ticks.size(), 1u);
@@ -143,7 +143,7 @@ TEST(LockstepSupervisor, AnExitBeforeTickZeroOrOfTheLastVehicleFailsTheRun) {
   EXPECT_FALSE(joining.on_exit("a", "exited with code 2"));
   LockstepSupervisor alone({"a"}, kStep, 10, bounds(), Duration{0});
   alone.on_sample(initial("a"));
-  alone.on_report(StepReport{"a", ready_report, 0}, Duration{0});
+  alone.on_report(StepReport{"a", ready_report, 0});
   alone.release([](Step, const std::vector<Message>&) {});
   ASSERT_EQ(alone.due_ticks(Duration{0}).size(), 1u);
   EXPECT_FALSE(alone.on_exit("a", "killed by signal 9"));
@@ -152,7 +152,7 @@ TEST(LockstepSupervisor, AnExitBeforeTickZeroOrOfTheLastVehicleFailsTheRun) {
 
 TEST(LockstepSupervisor, TheLossBoundRestartsAfterALoss) {
   ThreeVehicles r;
-  r.step("a", 0, milliseconds{50});
+  r.step("a", 0);
   ASSERT_EQ(r.run.on_deadline(milliseconds{5001}).lost.size(), 2u);  // b and c at once
   EXPECT_EQ(r.run.next_deadline(), milliseconds{5001} + milliseconds{5000});
 }

@@ -12,13 +12,14 @@
 ///
 /// @code
 ///   LockstepSupervisor run(plan, bounds, elapsed());
-///   // for every sample read:  report -> run.on_report(r, elapsed()); state or message -> run.on_sample(m)
+///   // for every sample read:  report -> run.on_report(r); state or message -> run.on_sample(m)
 ///   run.release(on_step);
 ///   for (const ClockTick& tick : run.due_ticks(elapsed())) transport.publish(tick, tick.time);
 ///   const auto verdict = run.on_deadline(elapsed());   // lost vehicles to end, or a stall
 ///   for (const auto& exit : children.poll()) run.on_exit(exit.name, exit.describe(), elapsed());
 /// @endcode
 
+#include <chrono>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,6 +29,13 @@
 #include "row/fleet/step_observer.hpp"
 
 namespace row::fleet {
+
+/// How long a secure Fast DDS participant tries to join before it starts over with a new one (docs/security.md,
+/// "Known issue"): row vehicle for a vehicle that has not heard everyone, row fleet when not everyone is ready.
+inline constexpr std::chrono::milliseconds secure_fastdds_restart{15000};
+
+/// @return "a, b, c": at most `most` ids, then how many in all.
+std::string id_list(const std::vector<VehicleId>& ids, std::size_t most = 8);
 
 /// The waits of a lockstep run (docs/fleet.md, "Processes and their ends").
 struct SupervisorBounds {
@@ -47,8 +55,8 @@ class LockstepSupervisor {
   /// @param vehicles every vehicle of the run; @param last the number of steps; @param now the time of the start.
   LockstepSupervisor(std::vector<VehicleId> vehicles, Duration step, Step last, SupervisorBounds bounds, Duration now);
 
-  /// A step report read from the transport.
-  void on_report(const StepReport& report, Duration now);
+  /// A step report read from the transport (the awaited step moves only when a tick is due).
+  void on_report(const StepReport& report);
   /// A state or negotiation message read from the transport (filed under its step for release).
   void on_sample(const Message& m) { observer_.add(m); }
   /// Releases, in order, every step whose samples have all arrived. @return the number released.
