@@ -1,4 +1,6 @@
 // row vehicle: one process is one vehicle of a scenario, stepped by the lockstep clock over DDS.
+#include <signal.h>
+
 #include <functional>
 #include <iostream>
 #include <memory>
@@ -27,6 +29,16 @@ struct VehicleOptions {
   bool join = false;
   double segment_length_m = 0.0;
 };
+
+/// The steady clock the runner's wait bounds count on (its epoch: this process's start of that clock).
+fleet::RunClock steady_clock() {
+  using namespace std::chrono;
+  return fleet::RunClock{
+      [] { return duration_cast<Time>(steady_clock::now().time_since_epoch()); },
+      [](Time at) {
+        std::this_thread::sleep_until(steady_clock::time_point(duration_cast<steady_clock::duration>(at)));
+      }};
+}
 
 /// The vehicle's participant: loopback unless --network or --vendor-config says otherwise; secure with --secure.
 /// @return the transport, or why it could not be opened.
@@ -96,7 +108,7 @@ int run_vehicle(const VehicleOptions& options, const scenario::Plan& plan, std::
       return false;
     }
     t = std::move(std::get<std::unique_ptr<transport::Transport>>(opened));
-    runner = std::make_unique<fleet::LockstepVehicle>(plan, index, *t, runner_options);
+    runner = std::make_unique<fleet::LockstepVehicle>(plan, index, *t, steady_clock(), runner_options);
     return true;
   };
   if (!open()) return exit_code;
@@ -124,6 +136,7 @@ int run_vehicle(const VehicleOptions& options, const scenario::Plan& plan, std::
   } else {
     result = runner->run(stop, why);
   }
+  if (result == fleet::VehicleExit::crashed) ::raise(SIGKILL);  // a crash: no goodbye, no flushed history
   const bool lane_change_outcome =
       result == fleet::VehicleExit::merge_not_completed || result == fleet::VehicleExit::merge_aborted;
   if (!why.empty() && !lane_change_outcome)

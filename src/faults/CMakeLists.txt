@@ -6,8 +6,3 @@ target_link_libraries(row_faults PUBLIC row::vehicle)
 set_target_properties(row_faults PROPERTIES POSITION_INDEPENDENT_CODE ON)
 row_set_warnings(row_faults)
 
-# row::core: the whole sans-I/O core (model, protocol, vehicle, faults), for what uses all of it: the tests, the
-# microbenchmarks, a program of a user's own.
-add_library(row_core INTERFACE)
-add_library(row::core ALIAS row_core)
-target_link_libraries(row_core INTERFACE row::faults)

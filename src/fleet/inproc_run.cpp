@@ -19,11 +19,10 @@ std::vector<LostVehicle> run_inproc(const scenario::Plan& plan, const StepSink& 
   std::vector<LostVehicle> lost;
   for (Step k = 0; k < last; ++k) {
     world.step();
-    for (const auto& v : world.vehicles()) {
-      const bool known =
-          std::any_of(lost.begin(), lost.end(), [&](const LostVehicle& l) { return l.id == v->setup().id; });
-      if (v->liveness() != Liveness::alive && !known) {
-        lost.push_back({v->setup().id, k, v->liveness() == Liveness::crashed ? "crashed" : "frozen"});
+    for (const auto& h : world.hosts()) {
+      const bool known = std::any_of(lost.begin(), lost.end(), [&](const LostVehicle& l) { return l.id == h.id(); });
+      if (h.liveness() != Liveness::alive && !known) {
+        lost.push_back({h.id(), k, h.liveness() == Liveness::crashed ? "crashed" : "frozen"});
       }
     }
     sink(k, inbox.take(k));

@@ -1,19 +1,11 @@
 #include "row/fleet/vehicle_runner.hpp"
 
-#include <signal.h>
-
 #include <algorithm>
 #include <chrono>
 
-#include "row/faults/fault_agents.hpp"
 #include "row/protocol/message_text.hpp"
 
 namespace row::fleet {
-namespace {
-
-using Clock = std::chrono::steady_clock;
-
-}  // namespace
 
 std::vector<Topic> vehicle_subscriptions() {
   return {Topic::vehicle_state,  Topic::merge_intent, Topic::merge_request,
@@ -28,61 +20,54 @@ const char* to_string(VehicleExit e) noexcept {
     case VehicleExit::interrupted: return "interrupted";
     case VehicleExit::merge_not_completed: return "merge_not_completed";
     case VehicleExit::merge_aborted: return "merge_aborted";
+    case VehicleExit::crashed: return "crashed";
   }
   return "unknown";
 }
 
 LockstepVehicle::LockstepVehicle(const scenario::Plan& plan, std::size_t index, transport::Transport& transport,
-                                 RunnerOptions options)
+                                 RunClock wall, RunnerOptions options)
     : plan_(plan),
       index_(index),
       transport_(transport),
       options_(options),
-      fault_(make_fault_agent(plan.vehicles[index].setup.fault, plan.vehicles[index].setup.id, plan.params)),
-      vehicle_(plan.vehicles[index].setup, plan.params, Rng(plan.vehicles[index].seed), fault_.get()),
+      wall_(std::move(wall)),
+      host_(plan.vehicles[index].setup, plan.params, Rng(plan.vehicles[index].seed), plan.channel_faults,
+            scenario::channel_seed(plan.vehicles[index].seed), plan.step),
       inbox_(plan.step) {
-  if (plan.channel_faults.any()) {
-    channel_.emplace(plan.channel_faults, scenario::channel_seed(plan.vehicles[index].seed), plan.step);
-  }
   for (const auto& v : plan.vehicles) scenario_ids_.insert(v.setup.id);
 }
 
-void LockstepVehicle::hear(Step k, Time now, std::vector<Message> arrived, std::vector<Message>& inbox) {
-  // The same order and the same channel as the in-process world's (sim/world.cpp), so runs agree sample for sample.
-  std::sort(arrived.begin(), arrived.end(), canonical_less);
-  std::vector<Message> heard;
-  if (channel_ && k > 0) {  // the initial states (step -1) are known before the run, as in the world
-    for (const auto& m : arrived) channel_->push(m, now);
-    channel_->pop_due(now, heard);
-  } else {
-    heard = std::move(arrived);
-  }
-  for (auto& m : heard) {
-    if (const auto* s = std::get_if<VehicleState>(&m)) {
-      auto& p = perceived_[s->id];
-      p.state = *s;
-      p.lost = false;
-    } else {
-      inbox.push_back(std::move(m));
-    }
-  }
+bool LockstepVehicle::step_and_write(Time now) {
+  const HostStep& out = host_.step(now, plan_.step);
+  if (!out.alive) return false;
+  for (const auto& m : out.sent) publish(m, now);
+  for (const auto& m : out.raw) transport_.backend().write(m);  // past validation, uncounted
+  publish(host_.vehicle().state(), now);
+  return true;
+}
+
+bool LockstepVehicle::older_than_known(const VehicleState& s) const {
+  const auto it = host_.perceived().find(s.id);
+  return it != host_.perceived().end() && s.stamp < it->second.state.stamp;
 }
 
 VehicleExit LockstepVehicle::stop_living(const std::atomic<bool>& stop, std::string& why) {
-  if (vehicle_.liveness() == Liveness::crashed) {
-    ::raise(SIGKILL);  // a crash: no goodbye, no flushed history, as a real one
+  if (host_.liveness() == Liveness::crashed) {
+    why = "crashed by its fault agent";
+    return VehicleExit::crashed;
   }
   // Frozen: alive and silent. Stay until the run's closing tick, a stop, or no tick for a wait bound.
   why = "frozen by its fault agent";
   const Step last = plan_.until / plan_.step;
   auto seen = latest_tick_ ? latest_tick_->step : 0;
-  auto deadline = Clock::now() + options_.wait_bound;
-  while (Clock::now() < deadline) {
+  Time deadline = wall_.now() + options_.wait_bound;
+  while (wall_.now() < deadline) {
     if (!pump(stop)) return VehicleExit::interrupted;
     if (latest_tick_ && static_cast<Step>(latest_tick_->step) >= last) break;
     if (latest_tick_ && latest_tick_->step != seen) {
       seen = latest_tick_->step;
-      deadline = Clock::now() + options_.wait_bound;
+      deadline = wall_.now() + options_.wait_bound;
     }
   }
   return VehicleExit::ok;
@@ -102,9 +87,7 @@ bool LockstepVehicle::pump(const std::atomic<bool>& stop) {
   transport_.drain(now, scratch_);
   for (auto& item : scratch_) {
     if (auto* event = std::get_if<transport::PeerEvent>(&item)) {
-      if (!event->alive) {
-        if (auto it = perceived_.find(event->peer); it != perceived_.end()) it->second.lost = true;
-      }
+      if (!event->alive) host_.lose(event->peer);
       continue;
     }
     const Message& m = std::get<Message>(item);
@@ -130,12 +113,12 @@ VehicleExit LockstepVehicle::run(const std::atomic<bool>& stop, std::string& why
   // Join: the initial state (step -1) reaches every vehicle from the transient-local history, however late it
   // matches; "ready" once every other vehicle's initial state is here.
   written_ = 0;
-  publish(vehicle_.state(), Time{0});
+  publish(host_.vehicle().state(), Time{0});
   std::uint32_t written_previous = written_;
-  auto deadline = Clock::now() + options_.wait_bound;
+  Time deadline = wall_.now() + options_.wait_bound;
   while (inbox_.count(-1) < others) {
     if (!pump(stop)) return VehicleExit::interrupted;
-    if (Clock::now() > deadline) {
+    if (wall_.now() > deadline) {
       why = "heard " + std::to_string(inbox_.count(-1)) + " of " + std::to_string(others) + " vehicles at start-up";
       return VehicleExit::clock_lost;
     }
@@ -144,14 +127,14 @@ VehicleExit LockstepVehicle::run(const std::atomic<bool>& stop, std::string& why
 
   for (Step k = 0; k < last; ++k) {
     // Wait for tick k and for every sample of step k-1 (expected counts our own, which we do not receive).
-    deadline = Clock::now() + options_.wait_bound;
+    deadline = wall_.now() + options_.wait_bound;
     auto complete = [&] {
       return latest_tick_ && static_cast<Step>(latest_tick_->step) >= k &&
              inbox_.count(k - 1) + written_previous >= latest_tick_->expected_samples;
     };
     while (!complete()) {
       if (!pump(stop)) return VehicleExit::interrupted;
-      if (Clock::now() > deadline) {
+      if (wall_.now() > deadline) {
         why = latest_tick_ && static_cast<Step>(latest_tick_->step) >= k
                   ? "step " + std::to_string(k) + ": " + std::to_string(inbox_.count(k - 1) + written_previous) +
                         " of " + std::to_string(latest_tick_->expected_samples) + " samples of the previous step"
@@ -160,33 +143,27 @@ VehicleExit LockstepVehicle::run(const std::atomic<bool>& stop, std::string& why
       }
     }
     const Time now = step_time(k, plan_.step);
-    std::vector<Message> inbox;
-    hear(k, now, inbox_.take(k - 1), inbox);
-    std::vector<Message> outbox;
-    vehicle_.step(now, plan_.step, perceived_, inbox, outbox);
-    if (vehicle_.liveness() != Liveness::alive) return stop_living(stop, why);
+    host_.hear(now, inbox_.take(k - 1), k > 0);  // the initial states (step -1) are known before the run
     written_ = 0;
-    for (const auto& m : outbox) publish(m, now);
-    for (const auto& m : vehicle_.raw_extras()) transport_.backend().write(m);  // past validation, uncounted
-    publish(vehicle_.state(), now);
+    if (!step_and_write(now)) return stop_living(stop, why);
     written_previous = written_;
     transport_.publish(StepReport{self, static_cast<std::uint64_t>(k + 1), written_}, now);
   }
   // Stay until the master's closing tick (step == last): it comes once the fleet holds every sample of the run,
   // and until then our writers' histories must exist for retransmission. A missing closing tick is no error.
-  deadline = Clock::now() + options_.wait_bound;
-  while (!(latest_tick_ && static_cast<Step>(latest_tick_->step) >= last) && Clock::now() < deadline) {
+  deadline = wall_.now() + options_.wait_bound;
+  while (!(latest_tick_ && static_cast<Step>(latest_tick_->step) >= last) && wall_.now() < deadline) {
     if (!pump(stop)) return VehicleExit::interrupted;
   }
 
   const VehicleExit end = outcome();
   if (end == VehicleExit::merge_not_completed)
-    why = std::string("ended in stage ") + to_string(vehicle_.strategy()->stage());
+    why = std::string("ended in stage ") + to_string(host_.vehicle().strategy()->stage());
   return end;
 }
 
 VehicleExit LockstepVehicle::outcome() const {
-  if (const auto* s = vehicle_.strategy()) {
+  if (const auto* s = host_.vehicle().strategy()) {
     if (s->stage() == Stage::completed) return VehicleExit::ok;
     if (s->stage() == Stage::aborted) return VehicleExit::merge_aborted;
     return VehicleExit::merge_not_completed;
@@ -212,12 +189,12 @@ VehicleExit LockstepVehicle::join_realtime(const std::atomic<bool>& stop, std::s
   const VehicleId& self = plan_.vehicles[index_].setup.id;
   const auto republish = std::chrono::milliseconds{100};
   ready_ = false;
-  auto deadline = Clock::now() + bound;
-  auto next_state = Clock::now();
-  while (!latest_tick_) {              // the fleet's tick 0: every vehicle is ready
-    if (Clock::now() >= next_state) {  // the same sample each time: receivers keep one copy (StepInbox)
-      transport_.publish(vehicle_.state(), Time{0});
-      next_state = Clock::now() + republish;
+  Time deadline = wall_.now() + bound;
+  Time next_state = wall_.now();
+  while (!latest_tick_) {             // the fleet's tick 0: every vehicle is ready
+    if (wall_.now() >= next_state) {  // the same sample each time: receivers keep one copy (StepInbox)
+      transport_.publish(host_.vehicle().state(), Time{0});
+      next_state = wall_.now() + republish;
     }
     if (!pump(stop)) {
       why = ready_ ? "while joining: ready, no start of the run (tick 0) yet" : "while joining: " + join_missing();
@@ -226,9 +203,9 @@ VehicleExit LockstepVehicle::join_realtime(const std::atomic<bool>& stop, std::s
     if (!ready_ && inbox_.count(-1) >= others) {
       transport_.publish(StepReport{self, ready_report, 0}, Time{0});
       ready_ = true;
-      deadline = Clock::now() + options_.wait_bound;  // ready once: from here on only the fleet's tick 0 is awaited
+      deadline = wall_.now() + options_.wait_bound;  // ready once: from here on only the fleet's tick 0 is awaited
     }
-    if (Clock::now() > deadline) {
+    if (wall_.now() > deadline) {
       why = ready_ ? "no start of the run (tick 0) within " + std::to_string(options_.wait_bound.count()) + " ms"
                    : join_missing() + " at start-up";
       return VehicleExit::clock_lost;
@@ -240,8 +217,8 @@ VehicleExit LockstepVehicle::join_realtime(const std::atomic<bool>& stop, std::s
 
 VehicleExit LockstepVehicle::run_realtime(const std::atomic<bool>& stop, const RunClock& clock, std::string& why) {
   const Step last = plan_.until / plan_.step;
-  Step k = std::max<Step>(0, clock.now() / plan_.step);               // a late starter joins at the current step
-  if (!joined_) publish(vehicle_.state(), step_time(k, plan_.step));  // joined: every peer has it already
+  Step k = std::max<Step>(0, clock.now() / plan_.step);                      // a late starter joins at the current step
+  if (!joined_) publish(host_.vehicle().state(), step_time(k, plan_.step));  // joined: every peer has it already
   for (; k < last; ++k) {
     const Time now = step_time(k, plan_.step);
     clock.sleep_until(now);
@@ -251,33 +228,25 @@ VehicleExit LockstepVehicle::run_realtime(const std::atomic<bool>& stop, const R
     transport_.drain(now, scratch_);
     for (auto& item : scratch_) {
       if (auto* event = std::get_if<transport::PeerEvent>(&item)) {
-        if (!event->alive) {
-          if (auto it = perceived_.find(event->peer); it != perceived_.end()) it->second.lost = true;
-        }
+        if (!event->alive) host_.lose(event->peer);
       } else if (const Message& m = std::get<Message>(item); !std::holds_alternative<ClockTick>(m) &&
                                                              sender_of(m) != plan_.vehicles[index_].setup.id &&
                                                              written_in_step(m, plan_.step)) {
         inbox_.add(m);
       }
     }
-    std::vector<Message> inbox;
     std::vector<Message> arrived;
     for (auto& m : inbox_.take(k)) {  // everything that has arrived, whatever step it was written in
       const auto* s = std::get_if<VehicleState>(&m);
-      if (s && s->stamp < perceived_[s->id].state.stamp) continue;  // older than what we know
+      if (s && older_than_known(*s)) continue;
       arrived.push_back(std::move(m));
     }
-    hear(k, now, std::move(arrived), inbox);
-    std::vector<Message> outbox;
-    vehicle_.step(now, plan_.step, perceived_, inbox, outbox);
-    if (vehicle_.liveness() != Liveness::alive) return stop_living(stop, why);
-    for (const auto& m : outbox) publish(m, now);
-    for (const auto& m : vehicle_.raw_extras()) transport_.backend().write(m);
-    publish(vehicle_.state(), now);
+    host_.hear(now, arrived, k > 0);
+    if (!step_and_write(now)) return stop_living(stop, why);
   }
   const VehicleExit end = outcome();
   if (end == VehicleExit::merge_not_completed)
-    why = std::string("ended in stage ") + to_string(vehicle_.strategy()->stage());
+    why = std::string("ended in stage ") + to_string(host_.vehicle().strategy()->stage());
   return end;
 }
 

@@ -70,8 +70,8 @@ FailureTrialResult run_failure_trial(const FailureTrialSetup& s, std::uint64_t s
   const MergeTrialSetup m = merge_setup_of(s);
   World world = make_merge_world(m, failure_trial_vehicles(s, seed));
   FailureTrialResult r;
-  r.vehicles = world.vehicles().size();
-  const LaneChangeStrategy& ego = *world.vehicles().front()->strategy();
+  r.vehicles = world.hosts().size();
+  const LaneChangeStrategy& ego = *world.hosts().front().vehicle().strategy();
   Referee referee(s.params);
   std::vector<VehicleState> states;                                         // every step's, in one buffer
   world.on_sent = [&](const Message& msg, Time) { referee.observe(msg); };  // states: judged below

@@ -59,8 +59,8 @@ World make_merge_world(const MergeTrialSetup& s, std::uint64_t seed) {
 MergeTrialResult run_merge_trial(const MergeTrialSetup& s, std::uint64_t seed) {
   World world = make_merge_world(s, seed);
   MergeTrialResult r;
-  r.vehicles = world.vehicles().size();
-  const Vehicle& ego = *world.vehicles().front();
+  r.vehicles = world.hosts().size();
+  const Vehicle& ego = world.hosts().front().vehicle();
   Referee referee(s.params);
   std::vector<VehicleState> states;                                     // every step's, in one buffer
   world.on_sent = [&](const Message& m, Time) { referee.observe(m); };  // states: judged below

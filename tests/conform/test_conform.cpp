@@ -21,6 +21,16 @@
 namespace row::conform {
 namespace {
 
+/// The steady clock a runner's wait bounds count on (a frozen vehicle's stay, the join's bounds).
+fleet::RunClock steady_wall() {
+  using namespace std::chrono;
+  return fleet::RunClock{
+      [] { return duration_cast<Time>(steady_clock::now().time_since_epoch()); },
+      [](Time at) {
+        std::this_thread::sleep_until(steady_clock::time_point(duration_cast<steady_clock::duration>(at)));
+      }};
+}
+
 /// One clock for several threads: sleep_until blocks until every party is blocked, then time jumps to the earliest
 /// wake-up asked for. A party that is done leaves.
 class SharedManualClock {
@@ -105,7 +115,7 @@ Verdict play(const std::string& name, FaultSetup fault = {}) {
   std::thread iut([&] {
     fleet::RunnerOptions options;
     options.wait_bound = std::chrono::milliseconds{50};  // a frozen vehicle's wall-clock stay (no clock ticks here)
-    fleet::LockstepVehicle runner(plan, index, *iut_t, options);
+    fleet::LockstepVehicle runner(plan, index, *iut_t, steady_wall(), options);
     fleet::RunClock c{[&] { return clock.now(); }, [&](Time t) { clock.sleep_until(1, t); }};
     std::string why;
     runner.run_realtime(stop, c, why);
@@ -271,7 +281,7 @@ TEST(Join, AnIutStartedWithJoinReportsReadyAndStartsOnTheKitsTickZero) {
   std::thread iut([&] {
     fleet::RunnerOptions options;
     options.wait_bound = std::chrono::seconds{30};  // a hang bound: the join ends on tick 0
-    fleet::LockstepVehicle runner(plan, index, *t.iut, options);
+    fleet::LockstepVehicle runner(plan, index, *t.iut, steady_wall(), options);
     iut_exit = runner.join_realtime(stop, why);
   });
   const auto epoch = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());

@@ -291,10 +291,10 @@ TEST(TrialScenario, PlacesEveryVehicleWithItsSeed) {
   EXPECT_NE(text.find("consent_probability: 0.25"), std::string::npos);
   // The world built from the listed vehicles is the trial's world.
   const sim::World w = sim::make_merge_world(s, 99);
-  ASSERT_EQ(w.vehicles().size(), vehicles.size());
+  ASSERT_EQ(w.hosts().size(), vehicles.size());
   for (std::size_t i = 0; i < vehicles.size(); ++i) {
-    EXPECT_EQ(w.vehicles()[i]->setup().id, vehicles[i].setup.id);
-    EXPECT_EQ(w.vehicles()[i]->state().position_m, vehicles[i].setup.position_m);
+    EXPECT_EQ(w.hosts()[i].vehicle().setup().id, vehicles[i].setup.id);
+    EXPECT_EQ(w.hosts()[i].vehicle().state().position_m, vehicles[i].setup.position_m);
   }
 }
 

@@ -151,7 +151,7 @@ int main(int argc, char** argv) {
   header.step = setup.step;
   header.until = setup.time_cap;
   header.params = setup.params;
-  for (const auto& v : world.vehicles()) header.vehicles.push_back(row::trace::to_trace_vehicle(v->setup()));
+  for (const auto& h : world.hosts()) header.vehicles.push_back(row::trace::to_trace_vehicle(h.vehicle().setup()));
   std::optional<std::string> error = writer.write_header(header);
 
   row::Referee referee(setup.params);
@@ -163,7 +163,7 @@ int main(int argc, char** argv) {
     if (!std::holds_alternative<row::VehicleState>(m)) referee.observe(m);
     if (!error) error = writer.write(step_of(t), m);
   };
-  const row::Vehicle& ego = *world.vehicles().front();
+  const row::Vehicle& ego = world.hosts().front().vehicle();
   while (world.now() < setup.time_cap && !error) {
     world.step();
     referee.judge(world.now(), world.states());

@@ -21,6 +21,7 @@
 #include <optional>
 #include <vector>
 
+#include "row/fleet/vehicle_runner.hpp"
 #include "row/scenario/scenario.hpp"
 #include "row/transport/transport.hpp"
 #include "row/vehicle/referee.hpp"
@@ -28,11 +29,9 @@
 namespace row::conform {
 
 /// The clock a case runs on, injected: `now` is the run's time (0 at the scene's start, the epoch the IUT was
-/// given), `sleep_until` blocks until a run time. Wall clock in `row conform`; a manual clock in unit tests.
-struct KitClock {
-  std::function<Time()> now;
-  std::function<void(Time)> sleep_until;
-};
+/// given), `sleep_until` blocks until a run time. Wall clock in `row conform`; a manual clock in unit tests. The
+/// same struct as the real-time runner's clock.
+using KitClock = fleet::RunClock;
 
 /// A sample the IUT (or anyone but the kit) wrote, and the step at which the kit received it.
 struct Arrival {

@@ -10,10 +10,9 @@
 #include <vector>
 
 #include "row/fleet/lockstep.hpp"
-#include "row/protocol/channel_faults.hpp"
+#include "row/host/vehicle_host.hpp"
 #include "row/scenario/scenario.hpp"
 #include "row/transport/transport.hpp"
-#include "row/vehicle/vehicle.hpp"
 
 namespace row::fleet {
 
@@ -25,6 +24,9 @@ enum class VehicleExit : int {
   interrupted = 4,           ///< SIGINT / SIGTERM
   merge_not_completed = 10,  ///< a merging vehicle that ran to the end without reaching its target lane
   merge_aborted = 11,        ///< a merging vehicle that gave up
+  /// Crashed by its fault agent: never an exit code. The executable carries it out (row vehicle raises SIGKILL:
+  /// a crash says no goodbye and flushes no history); a runner in a test's thread sees it returned.
+  crashed = 137,
 };
 const char* to_string(VehicleExit e) noexcept;
 
@@ -41,8 +43,9 @@ struct RunnerOptions {
   std::chrono::milliseconds wait_bound{10000};  ///< longest wait for a tick or for a step's samples (wall clock)
 };
 
-/// The wall clock a real-time run steps by, injected so the runner reads no clock itself: `now` gives the run's
-/// time (0 at the run's start, the same epoch in every process), `sleep_until` blocks until that run time.
+/// A wall clock, injected so the runner reads no clock itself: `now` gives a time, `sleep_until` blocks until one.
+/// The clock a real-time run steps by has the run's epoch (0 at the run's start, the same in every process); the
+/// clock the wait bounds count on may have any epoch (only differences are used).
 struct RunClock {
   std::function<Time()> now;
   std::function<void(Time)> sleep_until;
@@ -51,7 +54,8 @@ struct RunClock {
 class LockstepVehicle {
  public:
   /// @param index this vehicle's position in plan.vehicles.
-  LockstepVehicle(const scenario::Plan& plan, std::size_t index, transport::Transport& transport,
+  /// @param wall the clock the wait bounds count on (a steady clock in `row vehicle`; any epoch).
+  LockstepVehicle(const scenario::Plan& plan, std::size_t index, transport::Transport& transport, RunClock wall,
                   RunnerOptions options = {});
 
   /// @brief Joins, then steps at every tick until the plan's last step or a failure, then waits (bounded) for the
@@ -81,13 +85,15 @@ class LockstepVehicle {
   /// Whether the join reported ready (StepReport step 0).
   bool ready() const noexcept { return ready_; }
 
-  const Vehicle& vehicle() const noexcept { return vehicle_; }
+  const Vehicle& vehicle() const noexcept { return host_.vehicle(); }
 
  private:
   bool pump(const std::atomic<bool>& stop);  // waits for and files incoming samples; false on stop
-  /// Files the samples of the previous step into perception and `inbox`, through the faulty channel if any.
-  void hear(Step k, Time now, std::vector<Message> arrived, std::vector<Message>& inbox);
-  /// The fault agent crashed or froze the vehicle: carry it out. @return the exit for a freeze.
+  /// Steps the vehicle at `now` on what it heard and writes what it sends. @return false: it stopped living.
+  bool step_and_write(Time now);
+  /// A real-time state older than the one perceived of its sender (a late copy): not heard.
+  bool older_than_known(const VehicleState& s) const;
+  /// The fault agent crashed or froze the vehicle. @return crashed, or for a freeze the exit once the run is over.
   VehicleExit stop_living(const std::atomic<bool>& stop, std::string& why);
   VehicleExit outcome() const;
   /// "heard 2 of 3 vehicles (not l1)": the initial states held while joining.
@@ -98,16 +104,14 @@ class LockstepVehicle {
   std::size_t index_;
   transport::Transport& transport_;
   RunnerOptions options_;
-  std::unique_ptr<FaultAgent> fault_;  // the vehicle's fault agent, or null; before vehicle_, which uses it
-  Vehicle vehicle_;
+  RunClock wall_;
+  VehicleHost host_;  // the vehicle, its fault agent, its perception and the scenario's channel at this seam
   StepInbox inbox_;
-  Perception perceived_;
   std::optional<ClockTick> latest_tick_;
   std::uint32_t written_ = 0;  // samples written in the current step
   bool joined_ = false;        // join_realtime completed: every peer holds the initial state
   bool ready_ = false;         // join_realtime reported ready
   std::vector<transport::Incoming> scratch_;
-  std::optional<FaultyChannel> channel_;  // the scenario's channel faults, at this vehicle's seam
   std::set<VehicleId> scenario_ids_;  // lockstep counts only their samples (a foreign one would complete a step early)
 };
 

@@ -1,7 +1,8 @@
 #pragma once
 /// @file
-/// @brief The in-process world: vehicles driven by the same Vehicle objects as the fleet, stepped in lockstep under
-/// a manual clock, with every message delivered to every other vehicle at the next step (as DDS lockstep does).
+/// @brief The in-process world: vehicles driven through the same VehicleHost as a `row vehicle` process, stepped in
+/// lockstep under a manual clock, with every message delivered to every other vehicle at the next step (as DDS
+/// lockstep does).
 ///
 /// What a `row vehicle` process does at its seam, the world does too: every sample is validated
 /// (transport/validation.hpp) before a vehicle hears it, and with channel faults set, each receiver's samples go
@@ -14,6 +15,7 @@
 #include <memory>
 #include <vector>
 
+#include "row/host/vehicle_host.hpp"
 #include "row/protocol/channel_faults.hpp"
 #include "row/protocol/validation.hpp"
 #include "row/vehicle/referee.hpp"
@@ -44,7 +46,8 @@ class World {
 
   Time now() const noexcept { return now_; }
   Duration step_length() const noexcept { return step_; }
-  const std::vector<std::unique_ptr<Vehicle>>& vehicles() const noexcept { return vehicles_; }
+  /// The vehicles' hosts, in the order they were added.
+  const std::vector<VehicleHost>& hosts() const noexcept { return hosts_; }
   Vehicle* find(const VehicleId& id) noexcept;
   /// The states of the vehicles still running (crashed and frozen ones are not on the road's record any more).
   std::vector<VehicleState> states() const;
@@ -60,25 +63,20 @@ class World {
   std::function<void(const Message&, Time)> on_sent;
 
  private:
-  struct Receiver;
-  void deliver(std::size_t index, const std::vector<Message>& arrived, std::vector<Message>& inbox);
+  bool faulty() const noexcept { return faults_.any(); }
 
   Params params_;
   Duration step_;
   Time now_{};
   ChannelFaults faults_;
-  std::vector<std::unique_ptr<FaultAgent>> fault_agents_;  // one per vehicle (null: none); the vehicles use them
-  std::vector<std::unique_ptr<Vehicle>> vehicles_;
-  std::vector<Receiver> receivers_;  // per vehicle, when channel faults are set
-  Perception perception_;            // every vehicle's state at now_ (clean channels)
-  std::vector<Message> in_flight_;   // sent during the previous step
-  std::vector<std::size_t> slots_;   // per vehicle, the rank of its id in perception_ (its entry never moves after add)
+  std::vector<VehicleHost> hosts_;  // one per vehicle; with channel faults each perceives through its own channel
+  Perception perception_;           // every vehicle's state at now_: what each perceives on clean channels
+  std::vector<Message> in_flight_;  // sent during the previous step
+  std::vector<std::size_t> slots_;  // per vehicle, the rank of its id in perception_ (its entry never moves after add)
   // Scratch of step(), kept to reuse their memory.
   std::vector<Message> arrived_;
   std::vector<Message> sent_;
   std::vector<Message> raw_;
-  std::vector<Message> inbox_;
-  std::vector<Message> heard_;
   std::array<std::uint64_t, refusal_count> refused_{};
 };
 
