@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <thread>
 #include <vector>
@@ -89,20 +90,17 @@ std::vector<int> expected_neighbours(int vehicles, double segment_length_m) {
   return out;
 }
 
-std::variant<ScaleResult, std::string> run_scale(const ScaleOptions& o, Launcher& launcher,
-                                                 const std::atomic<bool>& stop) {
-  if (o.vehicles < 2) return std::string{"--vehicles must be at least 2"};
-  ScratchDir dir;
-  if (dir.path().empty()) return std::string{"cannot make a scratch folder in the temporary directory"};
-  const Time start = monotonic_now();
+namespace {
+
+/// Starts the N state peers, each with its report file in `dir`. @return why one could not be started, if so.
+std::optional<std::string> start_peers(const ScaleOptions& o, Launcher& launcher, const fs::path& dir,
+                                       const std::vector<int>& expected, std::vector<pid_t>& pids,
+                                       std::vector<fs::path>& reports) {
   const double limit = o.discovery_bound_s + o.window_s + 30.0;
-  std::vector<pid_t> pids;
-  std::vector<fs::path> reports;
   std::string error;
-  const std::vector<int> expected = expected_neighbours(o.vehicles, o.segment_length_m);
   for (int i = 0; i < o.vehicles; ++i) {
     const std::string id = "car" + std::to_string(i);
-    reports.push_back(dir.path() / (id + ".json"));
+    reports.push_back(dir / (id + ".json"));
     const RoadPlace place = road_place(i);
     const auto pid = launcher.start_peer(
         id,
@@ -115,19 +113,12 @@ std::variant<ScaleResult, std::string> run_scale(const ScaleOptions& o, Launcher
     if (!pid) return error;
     pids.push_back(*pid);
   }
+  return std::nullopt;
+}
 
-  // Discovery: every process writes <report>.heard once it holds a state of every other.
-  const Time give_up = start + duration_cast<Duration>(duration<double>(o.discovery_bound_s));
-  int heard = 0;
-  while (heard < o.vehicles && monotonic_now() < give_up && !stop.load()) {
-    std::this_thread::sleep_for(milliseconds{100});
-    heard = static_cast<int>(std::count_if(reports.begin(), reports.end(),
-                                           [](const fs::path& p) { return fs::exists(p.string() + ".heard"); }));
-    if (const auto gone = launcher.exited(); !gone.empty()) return "vehicle " + gone.front() + " during discovery";
-  }
-  ScaleResult r;
+/// The road's figures: its segments and how many neighbours each vehicle should hear.
+void road_figures(const ScaleOptions& o, const std::vector<int>& expected, ScaleResult& r) {
   r.vehicles = o.vehicles;
-  r.heard_all = heard;
   r.segment_length_m = o.segment_length_m;
   if (o.segment_length_m > 0.0) {
     const std::int32_t first = transport::segment_of(road_place(0).position_m, o.segment_length_m);
@@ -139,6 +130,21 @@ std::variant<ScaleResult, std::string> run_scale(const ScaleOptions& o, Launcher
   double sum = 0.0;
   for (int n : expected) sum += n;
   r.neighbours_mean = sum / static_cast<double>(expected.size());
+}
+
+/// Discovery: every process writes <report>.heard once it holds a state of every other. Fills heard_all and, when
+/// all heard, discovery_s. @return why the run cannot go on, if so.
+std::optional<std::string> await_discovery(const ScaleOptions& o, Launcher& launcher, const std::atomic<bool>& stop,
+                                           Time start, const std::vector<fs::path>& reports, ScaleResult& r) {
+  const Time give_up = start + duration_cast<Duration>(duration<double>(o.discovery_bound_s));
+  int heard = 0;
+  while (heard < o.vehicles && monotonic_now() < give_up && !stop.load()) {
+    std::this_thread::sleep_for(milliseconds{100});
+    heard = static_cast<int>(std::count_if(reports.begin(), reports.end(),
+                                           [](const fs::path& p) { return fs::exists(p.string() + ".heard"); }));
+    if (const auto gone = launcher.exited(); !gone.empty()) return "vehicle " + gone.front() + " during discovery";
+  }
+  r.heard_all = heard;
   if (heard == o.vehicles) {
     Time latest{};
     for (const auto& p : reports) {
@@ -149,8 +155,12 @@ std::variant<ScaleResult, std::string> run_scale(const ScaleOptions& o, Launcher
     }
     r.discovery_s = duration<double>(latest - start).count();
   }
+  return std::nullopt;
+}
 
-  // The window: CPU of the N processes, and their resident memory at its end.
+/// The window: CPU of the N processes, and their resident memory at its end. @return why it was void, if so.
+std::optional<std::string> measure_window(const ScaleOptions& o, Launcher& launcher, const std::atomic<bool>& stop,
+                                          const std::vector<pid_t>& pids, ScaleResult& r) {
   const std::vector<double> cpu_before = cpu_of(pids);
   const Time window_start = monotonic_now();
   const Time window_end = window_start + duration_cast<Duration>(duration<double>(o.window_s));
@@ -171,8 +181,11 @@ std::variant<ScaleResult, std::string> run_scale(const ScaleOptions& o, Launcher
     r.rss_mb_median = median(rss);
   }
   if (!pss.empty()) r.pss_mb_median = median(pss);
+  return std::nullopt;
+}
 
-  launcher.stop_all();  // SIGTERM: each writes its report
+/// The peers' reports, written at their SIGTERM: state ages and refusals.
+void read_reports(const std::vector<fs::path>& reports, ScaleResult& r) {
   Histogram ages(age_bin_us, age_bins);
   for (const auto& p : reports) {
     const auto report = parse_peer_report(read_text(p));
@@ -185,6 +198,26 @@ std::variant<ScaleResult, std::string> run_scale(const ScaleOptions& o, Launcher
   }
   r.state_age_p99_ms = static_cast<double>(ages.quantile_us(0.99)) / 1000.0;
   r.state_age_max_ms = static_cast<double>(ages.quantile_us(1.0)) / 1000.0;
+}
+
+}  // namespace
+
+std::variant<ScaleResult, std::string> run_scale(const ScaleOptions& o, Launcher& launcher,
+                                                 const std::atomic<bool>& stop) {
+  if (o.vehicles < 2) return std::string{"--vehicles must be at least 2"};
+  ScratchDir dir;
+  if (dir.path().empty()) return std::string{"cannot make a scratch folder in the temporary directory"};
+  const Time start = monotonic_now();
+  std::vector<pid_t> pids;
+  std::vector<fs::path> reports;
+  const std::vector<int> expected = expected_neighbours(o.vehicles, o.segment_length_m);
+  if (auto error = start_peers(o, launcher, dir.path(), expected, pids, reports)) return *error;
+  ScaleResult r;
+  if (auto error = await_discovery(o, launcher, stop, start, reports, r)) return *error;
+  road_figures(o, expected, r);
+  if (auto error = measure_window(o, launcher, stop, pids, r)) return *error;
+  launcher.stop_all();  // SIGTERM: each writes its report
+  read_reports(reports, r);
   return r;
 }
 

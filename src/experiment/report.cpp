@@ -258,108 +258,113 @@ std::string fig10_plot_script(const std::vector<Fig10Row>& rows, const std::stri
   return os.str();
 }
 
+// Row 1 of the comparison (Fig 9): RSS above 2 min for flows above about 1160 veh/h.
+static void rss_row(std::ostringstream& os, const std::vector<Fig9Row>& fig9) {
+  std::vector<Fig9Row> rss;
+  for (const auto& r : fig9) {
+    if (r.strategy == "rss") rss.push_back(r);
+  }
+  std::sort(rss.begin(), rss.end(), [](const Fig9Row& a, const Fig9Row& b) { return a.flow_veh_h < b.flow_veh_h; });
+  std::string ours = "no RSS rows";
+  bool agrees = false;
+  if (!rss.empty()) {
+    // The flow from which the mean stays above 120 s, interpolated linearly between grid flows.
+    std::size_t first = rss.size();
+    for (std::size_t i = rss.size(); i-- > 0;) {
+      if (rss[i].mean_time_s > 120.0) {
+        first = i;
+      } else {
+        break;
+      }
+    }
+    if (first == rss.size()) {
+      ours = "the RSS mean stays at or below 120 s up to " + fmt(-1, rss.back().flow_veh_h) + " veh/h (" +
+             fmt(1, rss.back().mean_time_s) + " s there)";
+    } else if (first == 0) {
+      ours = "the RSS mean is above 120 s already at " + fmt(-1, rss.front().flow_veh_h) + " veh/h";
+    } else {
+      const Fig9Row& a = rss[first - 1];
+      const Fig9Row& b = rss[first];
+      const double cross =
+          a.flow_veh_h + (120.0 - a.mean_time_s) * (b.flow_veh_h - a.flow_veh_h) / (b.mean_time_s - a.mean_time_s);
+      ours = "the RSS mean passes 120 s at about " + fmt(0, cross) + " veh/h (" + fmt(1, a.mean_time_s) + " s at " +
+             fmt(-1, a.flow_veh_h) + ", " + fmt(1, b.mean_time_s) + " s at " + fmt(-1, b.flow_veh_h) + " veh/h)";
+      agrees = std::abs(cross - 1160.0) <= 100.0;
+    }
+    ours += "; " + fmt(1, rss.back().mean_time_s) + " s at " + fmt(-1, rss.back().flow_veh_h) +
+            " veh/h, capped share " + fmt(1, 100.0 * rss.back().capped_share) + " %";
+  }
+  os << "| RSS: mean time cost above 2 min for flows above about 1160 veh/h (Fig 9) | " << ours << " | "
+     << (agrees ? "yes (within 100 veh/h)" : "no") << " |\n";
+}
+
+// Row 2 of the comparison (Fig 9): the new strategy within 1 min when at least 25 % consent.
+static void new_strategy_time_row(std::ostringstream& os, const std::vector<Fig9Row>& fig9) {
+  std::ostringstream ours;
+  bool all_under = true;
+  bool any = false;
+  std::map<double, std::pair<double, double>> worst;  // p -> (mean, flow)
+  for (const auto& r : fig9) {
+    if (r.strategy != "new" || r.consent_probability < 0.25 - 1e-9) continue;
+    any = true;
+    auto& w = worst[r.consent_probability];
+    if (r.mean_time_s > w.first) w = {r.mean_time_s, r.flow_veh_h};
+    all_under = all_under && r.mean_time_s <= 60.0;
+  }
+  ours << "largest mean over all flows: ";
+  bool first = true;
+  for (const auto& [p, w] : worst) {
+    ours << (first ? "" : ", ") << "p = " << fmt(-1, p) << ": " << fmt(1, w.first) << " s (at " << fmt(-1, w.second)
+         << " veh/h)";
+    first = false;
+  }
+  os << "| new strategy: lane change within 1 min when at least 25 % of target-lane vehicles consent (Fig 9) | "
+     << (any ? ours.str() : "no rows") << " | " << (any && all_under ? "yes" : "no") << " |\n";
+}
+
+// Row 3 of the comparison (Fig 10): the new strategy's success rate above 69 %, read at the largest budget and at
+// 60 s.
+static void new_strategy_success_row(std::ostringstream& os, const std::vector<Fig10Row>& fig10) {
+  std::vector<double> flows, budgets;
+  for (const auto& r : fig10) {
+    if (std::find(flows.begin(), flows.end(), r.flow_veh_h) == flows.end()) flows.push_back(r.flow_veh_h);
+    if (std::find(budgets.begin(), budgets.end(), r.budget_s) == budgets.end()) budgets.push_back(r.budget_s);
+  }
+  std::sort(budgets.begin(), budgets.end());
+  std::ostringstream ours;
+  bool agrees = !fig10.empty();
+  for (const double f : flows) {
+    for (const double b : {budgets.empty() ? 0.0 : budgets.back(), 60.0}) {
+      double lowest = 2.0, at_p = 0.0, rss = -1.0;
+      for (const auto& r : fig10) {
+        if (r.flow_veh_h != f || r.budget_s != b) continue;
+        if (r.strategy == "rss") {
+          rss = r.success_rate;
+        } else if (r.success_rate < lowest) {
+          lowest = r.success_rate;
+          at_p = r.consent_probability;
+        }
+      }
+      if (lowest > 1.0) continue;
+      if (b == budgets.back()) agrees = agrees && lowest > 0.69;
+      ours << fmt(-1, f) << " veh/h, " << fmt(-1, b) << " s: lowest new " << fmt(1, 100.0 * lowest)
+           << " % (p = " << fmt(-1, at_p) << ")";
+      if (rss >= 0.0) ours << ", RSS " << fmt(1, 100.0 * rss) << " %";
+      ours << "; ";
+    }
+  }
+  std::string text = ours.str();
+  if (text.size() >= 2) text.resize(text.size() - 2);
+  os << "| new strategy: success rate stable above 69 % (Fig 10) | " << (text.empty() ? "no rows" : text) << " | "
+     << (agrees ? "yes (at the largest budget)" : "no") << " |\n";
+}
+
 // Rows 1-3 of the comparison: the claims of Section 5 (Fig 9, Fig 10).
 static void section5_rows(std::ostringstream& os, const std::vector<Fig9Row>& fig9,
                           const std::vector<Fig10Row>& fig10) {
-  // 1. RSS: above 2 min for flows above about 1160 veh/h.
-  {
-    std::vector<Fig9Row> rss;
-    for (const auto& r : fig9) {
-      if (r.strategy == "rss") rss.push_back(r);
-    }
-    std::sort(rss.begin(), rss.end(), [](const Fig9Row& a, const Fig9Row& b) { return a.flow_veh_h < b.flow_veh_h; });
-    std::string ours = "no RSS rows";
-    bool agrees = false;
-    if (!rss.empty()) {
-      // The flow from which the mean stays above 120 s, interpolated linearly between grid flows.
-      std::size_t first = rss.size();
-      for (std::size_t i = rss.size(); i-- > 0;) {
-        if (rss[i].mean_time_s > 120.0) {
-          first = i;
-        } else {
-          break;
-        }
-      }
-      if (first == rss.size()) {
-        ours = "the RSS mean stays at or below 120 s up to " + fmt(-1, rss.back().flow_veh_h) + " veh/h (" +
-               fmt(1, rss.back().mean_time_s) + " s there)";
-      } else if (first == 0) {
-        ours = "the RSS mean is above 120 s already at " + fmt(-1, rss.front().flow_veh_h) + " veh/h";
-      } else {
-        const Fig9Row& a = rss[first - 1];
-        const Fig9Row& b = rss[first];
-        const double cross =
-            a.flow_veh_h + (120.0 - a.mean_time_s) * (b.flow_veh_h - a.flow_veh_h) / (b.mean_time_s - a.mean_time_s);
-        ours = "the RSS mean passes 120 s at about " + fmt(0, cross) + " veh/h (" + fmt(1, a.mean_time_s) + " s at " +
-               fmt(-1, a.flow_veh_h) + ", " + fmt(1, b.mean_time_s) + " s at " + fmt(-1, b.flow_veh_h) + " veh/h)";
-        agrees = std::abs(cross - 1160.0) <= 100.0;
-      }
-      ours += "; " + fmt(1, rss.back().mean_time_s) + " s at " + fmt(-1, rss.back().flow_veh_h) +
-              " veh/h, capped share " + fmt(1, 100.0 * rss.back().capped_share) + " %";
-    }
-    os << "| RSS: mean time cost above 2 min for flows above about 1160 veh/h (Fig 9) | " << ours << " | "
-       << (agrees ? "yes (within 100 veh/h)" : "no") << " |\n";
-  }
-
-  // 2. New strategy within 1 min when at least 25 % consent.
-  {
-    std::ostringstream ours;
-    bool all_under = true;
-    bool any = false;
-    std::map<double, std::pair<double, double>> worst;  // p -> (mean, flow)
-    for (const auto& r : fig9) {
-      if (r.strategy != "new" || r.consent_probability < 0.25 - 1e-9) continue;
-      any = true;
-      auto& w = worst[r.consent_probability];
-      if (r.mean_time_s > w.first) w = {r.mean_time_s, r.flow_veh_h};
-      all_under = all_under && r.mean_time_s <= 60.0;
-    }
-    ours << "largest mean over all flows: ";
-    bool first = true;
-    for (const auto& [p, w] : worst) {
-      ours << (first ? "" : ", ") << "p = " << fmt(-1, p) << ": " << fmt(1, w.first) << " s (at " << fmt(-1, w.second)
-           << " veh/h)";
-      first = false;
-    }
-    os << "| new strategy: lane change within 1 min when at least 25 % of target-lane vehicles consent (Fig 9) | "
-       << (any ? ours.str() : "no rows") << " | " << (any && all_under ? "yes" : "no") << " |\n";
-  }
-
-  // 3. New strategy success rate above 69 % (Fig 10), read at the largest budget and at 60 s.
-  {
-    std::vector<double> flows, budgets;
-    for (const auto& r : fig10) {
-      if (std::find(flows.begin(), flows.end(), r.flow_veh_h) == flows.end()) flows.push_back(r.flow_veh_h);
-      if (std::find(budgets.begin(), budgets.end(), r.budget_s) == budgets.end()) budgets.push_back(r.budget_s);
-    }
-    std::sort(budgets.begin(), budgets.end());
-    std::ostringstream ours;
-    bool agrees = !fig10.empty();
-    for (const double f : flows) {
-      for (const double b : {budgets.empty() ? 0.0 : budgets.back(), 60.0}) {
-        double lowest = 2.0, at_p = 0.0, rss = -1.0;
-        for (const auto& r : fig10) {
-          if (r.flow_veh_h != f || r.budget_s != b) continue;
-          if (r.strategy == "rss") {
-            rss = r.success_rate;
-          } else if (r.success_rate < lowest) {
-            lowest = r.success_rate;
-            at_p = r.consent_probability;
-          }
-        }
-        if (lowest > 1.0) continue;
-        if (b == budgets.back()) agrees = agrees && lowest > 0.69;
-        ours << fmt(-1, f) << " veh/h, " << fmt(-1, b) << " s: lowest new " << fmt(1, 100.0 * lowest)
-             << " % (p = " << fmt(-1, at_p) << ")";
-        if (rss >= 0.0) ours << ", RSS " << fmt(1, 100.0 * rss) << " %";
-        ours << "; ";
-      }
-    }
-    std::string text = ours.str();
-    if (text.size() >= 2) text.resize(text.size() - 2);
-    os << "| new strategy: success rate stable above 69 % (Fig 10) | " << (text.empty() ? "no rows" : text) << " | "
-       << (agrees ? "yes (at the largest budget)" : "no") << " |\n";
-  }
+  rss_row(os, fig9);
+  new_strategy_time_row(os, fig9);
+  new_strategy_success_row(os, fig10);
 }
 
 std::string comparison_markdown(const std::vector<Fig9Row>& fig9, const std::vector<Fig10Row>& fig10,
