@@ -1,36 +1,16 @@
 #include "row/protocol/messages.hpp"
 
-#include <tuple>
+#include "row/protocol/message_fields.hpp"
 
 namespace row {
 
-bool operator==(const VehicleState& a, const VehicleState& b) noexcept {
-  return std::tie(a.id, a.seq, a.stamp, a.position_m, a.lane, a.target_lane, a.speed_mps, a.accel_mps2,
-                  a.lateral_progress) == std::tie(b.id, b.seq, b.stamp, b.position_m, b.lane, b.target_lane,
-                                                  b.speed_mps, b.accel_mps2, b.lateral_progress);
-}
-bool operator==(const MergeIntent& a, const MergeIntent& b) noexcept {
-  return std::tie(a.vehicle, a.from_lane, a.to_lane, a.since, a.active, a.stamp) ==
-         std::tie(b.vehicle, b.from_lane, b.to_lane, b.since, b.active, b.stamp);
-}
-bool operator==(const MergeRequest& a, const MergeRequest& b) noexcept {
-  return std::tie(a.version, a.request_id, a.from, a.to, a.target_lane, a.sent_at, a.gap_m) ==
-         std::tie(b.version, b.request_id, b.from, b.to, b.target_lane, b.sent_at, b.gap_m);
-}
-bool operator==(const MergeResponse& a, const MergeResponse& b) noexcept {
-  return std::tie(a.version, a.request_id, a.from, a.to, a.decision, a.reason, a.sent_at) ==
-         std::tie(b.version, b.request_id, b.from, b.to, b.decision, b.reason, b.sent_at);
-}
-bool operator==(const MergeStatus& a, const MergeStatus& b) noexcept {
-  return std::tie(a.version, a.vehicle, a.request_id, a.phase, a.reason, a.stamp) ==
-         std::tie(b.version, b.vehicle, b.request_id, b.phase, b.reason, b.stamp);
-}
-bool operator==(const ClockTick& a, const ClockTick& b) noexcept {
-  return std::tie(a.step, a.time, a.expected_samples) == std::tie(b.step, b.time, b.expected_samples);
-}
-bool operator==(const StepReport& a, const StepReport& b) noexcept {
-  return std::tie(a.vehicle, a.step, a.samples_written) == std::tie(b.vehicle, b.step, b.samples_written);
-}
+// Equal when every field of the table (message_fields.hpp) is equal.
+#define ROW_FIELD_EQUAL(member, wire, trace) &&a.member == b.member
+#define ROW_DEFINE_EQUAL(T) \
+  bool operator==(const T& a, const T& b) noexcept { return true ROW_FIELDS_##T(ROW_FIELD_EQUAL); }
+ROW_MESSAGES(ROW_DEFINE_EQUAL)
+#undef ROW_DEFINE_EQUAL
+#undef ROW_FIELD_EQUAL
 
 const VehicleId& sender_of(const Message& m) noexcept {
   static const VehicleId clock_master;  // ClockTick has no vehicle sender

@@ -4,57 +4,35 @@
 #include <google/protobuf/io/zero_copy_stream_impl_lite.h>
 #include <google/protobuf/util/delimited_message_util.h>
 
+#include <type_traits>
+
+#include "row/protocol/message_fields.hpp"
+
 namespace row::trace::codec {
 namespace {
 
 constexpr std::int64_t ns(Time t) noexcept { return t.count(); }
 constexpr Time time_of(std::int64_t n) noexcept { return Time{n}; }
 
-void put(const VehicleState& v, pb::VehicleState& o) {
-  o.set_id(v.id);
-  o.set_seq(v.seq);
-  o.set_stamp_ns(ns(v.stamp));
-  o.set_position_m(v.position_m);
-  o.set_lane(v.lane);
-  o.set_target_lane(v.target_lane);
-  o.set_speed_mps(v.speed_mps);
-  o.set_accel_mps2(v.accel_mps2);
-  o.set_lateral_progress(v.lateral_progress);
+// A field of the table (row/protocol/message_fields.hpp) into its record: times as nanoseconds, enumerations and
+// versions as uint32, strings and numbers as they are.
+const std::string& out(const std::string& s) noexcept { return s; }
+std::int64_t out(Time t) noexcept { return ns(t); }
+template <typename T, std::enable_if_t<std::is_arithmetic_v<T> || std::is_enum_v<T>, int> = 0>
+auto out(T v) noexcept {
+  if constexpr (std::is_enum_v<T>) {
+    return static_cast<std::uint32_t>(v);
+  } else {
+    return v;
+  }
 }
-void put(const MergeIntent& i, pb::MergeIntent& o) {
-  o.set_vehicle(i.vehicle);
-  o.set_from_lane(i.from_lane);
-  o.set_to_lane(i.to_lane);
-  o.set_since_ns(ns(i.since));
-  o.set_active(i.active);
-  o.set_stamp_ns(ns(i.stamp));
-}
-void put(const MergeRequest& r, pb::MergeRequest& o) {
-  o.set_version(r.version);
-  o.set_request_id(r.request_id);
-  o.set_from(r.from);
-  o.set_to(r.to);
-  o.set_target_lane(r.target_lane);
-  o.set_sent_at_ns(ns(r.sent_at));
-  o.set_gap_m(r.gap_m);
-}
-void put(const MergeResponse& r, pb::MergeResponse& o) {
-  o.set_version(r.version);
-  o.set_request_id(r.request_id);
-  o.set_from(r.from);
-  o.set_to(r.to);
-  o.set_decision(static_cast<std::uint32_t>(r.decision));
-  o.set_reason(static_cast<std::uint32_t>(r.reason));
-  o.set_sent_at_ns(ns(r.sent_at));
-}
-void put(const MergeStatus& s, pb::MergeStatus& o) {
-  o.set_version(s.version);
-  o.set_vehicle(s.vehicle);
-  o.set_request_id(s.request_id);
-  o.set_phase(static_cast<std::uint32_t>(s.phase));
-  o.set_reason(static_cast<std::uint32_t>(s.reason));
-  o.set_stamp_ns(ns(s.stamp));
-}
+
+#define ROW_TO_TRACE(member, wire, trace) o.set_##trace(out(v.member));
+#define ROW_DEFINE_PUT(T) \
+  void put(const T& v, pb::T& o) { ROW_FIELDS_##T(ROW_TO_TRACE) }
+ROW_TRACED_MESSAGES(ROW_DEFINE_PUT)
+#undef ROW_DEFINE_PUT
+#undef ROW_TO_TRACE
 
 void put(const Params& p, pb::TraceParams& o) {
   o.set_vehicle_length_m(p.vehicle_length_m);
@@ -93,86 +71,63 @@ Params get(const pb::TraceParams& o) {
   return p;
 }
 
-// Enumerations and versions travel as uint32: range-check before narrowing.
-template <typename Enum>
-std::optional<Enum> enum_of(std::uint32_t raw, Enum last) noexcept {
-  if (raw > static_cast<std::uint32_t>(last)) return std::nullopt;
-  return static_cast<Enum>(raw);
+// A field of a record into the table's member. Enumerations and versions travel as uint32: range-checked before
+// narrowing. @return false (and `why`) for a number out of range.
+struct EnumLimit {
+  std::uint32_t last;
+  const char* label;
+};
+constexpr EnumLimit limit_of(Decision) noexcept { return {static_cast<std::uint32_t>(Decision::reject), "decision"}; }
+constexpr EnumLimit limit_of(RejectReason) noexcept {
+  return {static_cast<std::uint32_t>(RejectReason::bad_request), "reject reason"};
 }
-std::optional<std::uint16_t> version_of(std::uint32_t raw) noexcept {
-  if (raw > 0xFFFFu) return std::nullopt;
-  return static_cast<std::uint16_t>(raw);
+constexpr EnumLimit limit_of(MergePhase) noexcept { return {static_cast<std::uint32_t>(last_merge_phase), "phase"}; }
+constexpr EnumLimit limit_of(StatusReason) noexcept {
+  return {static_cast<std::uint32_t>(last_status_reason), "status reason"};
 }
 
-std::variant<Message, std::string> get(const pb::VehicleState& o) {
-  VehicleState v;
-  v.id = o.id();
-  v.seq = o.seq();
-  v.stamp = time_of(o.stamp_ns());
-  v.position_m = o.position_m();
-  v.lane = o.lane();
-  v.target_lane = o.target_lane();
-  v.speed_mps = o.speed_mps();
-  v.accel_mps2 = o.accel_mps2();
-  v.lateral_progress = o.lateral_progress();
-  return Message{v};
+bool in(std::string& member, const std::string& o, const char*, std::string&) {
+  member = o;
+  return true;
 }
-std::variant<Message, std::string> get(const pb::MergeIntent& o) {
-  MergeIntent i;
-  i.vehicle = o.vehicle();
-  i.from_lane = o.from_lane();
-  i.to_lane = o.to_lane();
-  i.since = time_of(o.since_ns());
-  i.active = o.active();
-  i.stamp = time_of(o.stamp_ns());
-  return Message{i};
+bool in(Time& member, std::int64_t o, const char*, std::string&) noexcept {
+  member = time_of(o);
+  return true;
 }
-std::variant<Message, std::string> get(const pb::MergeRequest& o) {
-  MergeRequest r;
-  const auto version = version_of(o.version());
-  if (!version) return std::string("merge_request: version ") + std::to_string(o.version()) + " does not fit 16 bits";
-  r.version = *version;
-  r.request_id = o.request_id();
-  r.from = o.from();
-  r.to = o.to();
-  r.target_lane = o.target_lane();
-  r.sent_at = time_of(o.sent_at_ns());
-  r.gap_m = o.gap_m();
-  return Message{r};
+template <typename T, typename O, std::enable_if_t<std::is_arithmetic_v<T> || std::is_enum_v<T>, int> = 0>
+bool in(T& member, O o, const char* topic, std::string& why) {
+  if constexpr (std::is_enum_v<T>) {
+    if (o > limit_of(T{}).last) {
+      why = std::string(topic) + ": unknown " + limit_of(T{}).label + " " + std::to_string(o);
+      return false;
+    }
+  } else if constexpr (std::is_same_v<T, std::uint16_t>) {
+    if (o > 0xFFFFu) {
+      why = std::string(topic) + ": version " + std::to_string(o) + " does not fit 16 bits";
+      return false;
+    }
+  }
+  member = static_cast<T>(o);
+  return true;
 }
-std::variant<Message, std::string> get(const pb::MergeResponse& o) {
-  MergeResponse r;
-  const auto version = version_of(o.version());
-  const auto decision = enum_of(o.decision(), Decision::reject);
-  const auto reason = enum_of(o.reason(), RejectReason::bad_request);
-  if (!version) return std::string("merge_response: version ") + std::to_string(o.version()) + " does not fit 16 bits";
-  if (!decision) return "merge_response: unknown decision " + std::to_string(o.decision());
-  if (!reason) return "merge_response: unknown reject reason " + std::to_string(o.reason());
-  r.version = *version;
-  r.request_id = o.request_id();
-  r.from = o.from();
-  r.to = o.to();
-  r.decision = *decision;
-  r.reason = *reason;
-  r.sent_at = time_of(o.sent_at_ns());
-  return Message{r};
+
+/// The short topic name of T's records ("merge_request"), for errors.
+template <typename T>
+const char* short_topic() noexcept {
+  return topic_name(topic_of(Message{std::in_place_type<T>})) + 4;  // past "row_"
 }
-std::variant<Message, std::string> get(const pb::MergeStatus& o) {
-  MergeStatus s;
-  const auto version = version_of(o.version());
-  const auto phase = enum_of(o.phase(), last_merge_phase);
-  const auto reason = enum_of(o.reason(), last_status_reason);
-  if (!version) return std::string("merge_status: version ") + std::to_string(o.version()) + " does not fit 16 bits";
-  if (!phase) return "merge_status: unknown phase " + std::to_string(o.phase());
-  if (!reason) return "merge_status: unknown status reason " + std::to_string(o.reason());
-  s.version = *version;
-  s.vehicle = o.vehicle();
-  s.request_id = o.request_id();
-  s.phase = *phase;
-  s.reason = *reason;
-  s.stamp = time_of(o.stamp_ns());
-  return Message{s};
-}
+
+#define ROW_FROM_TRACE(member, wire, trace) \
+  if (!in(v.member, o.trace(), short_topic<std::decay_t<decltype(v)>>(), why)) return why;
+#define ROW_DEFINE_GET(T)                                  \
+  std::variant<Message, std::string> get(const pb::T& o) { \
+    T v;                                                   \
+    std::string why;                                       \
+    ROW_FIELDS_##T(ROW_FROM_TRACE) return Message{v};      \
+  }
+ROW_TRACED_MESSAGES(ROW_DEFINE_GET)
+#undef ROW_DEFINE_GET
+#undef ROW_FROM_TRACE
 
 }  // namespace
 

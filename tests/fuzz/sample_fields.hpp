@@ -2,8 +2,9 @@
 /// @file
 /// @brief One incoming sample as the fuzzer's bytes, field by field (decode_sample), and the inverse for the seed
 /// corpus (encode_sample): the receiver's time (8 bytes), the topic (1 byte, Message's alternative index), then the
-/// fields of idl/row/messages.idl in order. Strings: a length byte and the bytes; numbers: a selector byte (>= 8:
-/// the next 8 bytes are the double's bits; below: an edge value, see FuzzInput::number); integers little-endian.
+/// fields of idl/row/messages.idl in order (the table of row/protocol/message_fields.hpp). Strings: a length byte and
+/// the bytes; numbers: a selector byte (>= 8: the next 8 bytes are the double's bits; below: an edge value, see
+/// FuzzInput::number); integers little-endian.
 
 #include <cstdint>
 #include <cstring>
@@ -12,7 +13,7 @@
 #include <variant>
 
 #include "fuzz_input.hpp"
-#include "row/protocol/messages.hpp"
+#include "row/protocol/message_fields.hpp"
 
 namespace row::fuzz {
 
@@ -24,77 +25,37 @@ inline row::Time receiver_time(FuzzInput& in) {
 
 inline row::Time stamp(FuzzInput& in) { return row::Time{in.integral<std::int64_t>()}; }
 
+/// One field of the table (row/protocol/message_fields.hpp) from the fuzzer's bytes.
+inline void read_field(FuzzInput& in, std::string& f) { f = in.string(); }
+inline void read_field(FuzzInput& in, row::Time& f) { f = stamp(in); }
+inline void read_field(FuzzInput& in, bool& f) { f = in.boolean(); }
+inline void read_field(FuzzInput& in, double& f) { f = in.number(); }
+template <typename T, std::enable_if_t<std::is_integral_v<T> || std::is_enum_v<T>, int> = 0>
+void read_field(FuzzInput& in, T& f) {
+  if constexpr (std::is_enum_v<T>) {
+    f = static_cast<T>(in.integral<std::uint8_t>());  // the wire's octet: any raw number
+  } else {
+    f = in.integral<T>();
+  }
+}
+
+/// A message of the alternative the topic byte names, its fields in the table's order.
+template <std::size_t I>
+row::Message decode_alternative(FuzzInput& in) {
+  std::variant_alternative_t<I, row::Message> m;
+  row::for_each_field(m, [&in](const char*, auto& field) { read_field(in, field); });
+  return m;
+}
+
 inline row::Message decode_sample(FuzzInput& in) {
   switch (in.integral<std::uint8_t>() % row::topic_count) {
-    case 0: {
-      row::VehicleState m;
-      m.id = in.string();
-      m.seq = in.integral<std::uint64_t>();
-      m.stamp = stamp(in);
-      m.position_m = in.number();
-      m.lane = in.integral<std::int32_t>();
-      m.target_lane = in.integral<std::int32_t>();
-      m.speed_mps = in.number();
-      m.accel_mps2 = in.number();
-      m.lateral_progress = in.number();
-      return m;
-    }
-    case 1: {
-      row::MergeIntent m;
-      m.vehicle = in.string();
-      m.from_lane = in.integral<std::int32_t>();
-      m.to_lane = in.integral<std::int32_t>();
-      m.since = stamp(in);
-      m.active = in.boolean();
-      m.stamp = stamp(in);
-      return m;
-    }
-    case 2: {
-      row::MergeRequest m;
-      m.version = in.integral<std::uint16_t>();
-      m.request_id = in.integral<std::uint64_t>();
-      m.from = in.string();
-      m.to = in.string();
-      m.target_lane = in.integral<std::int32_t>();
-      m.sent_at = stamp(in);
-      m.gap_m = in.number();
-      return m;
-    }
-    case 3: {
-      row::MergeResponse m;
-      m.version = in.integral<std::uint16_t>();
-      m.request_id = in.integral<std::uint64_t>();
-      m.from = in.string();
-      m.to = in.string();
-      m.decision = static_cast<row::Decision>(in.integral<std::uint8_t>());
-      m.reason = static_cast<row::RejectReason>(in.integral<std::uint8_t>());
-      m.sent_at = stamp(in);
-      return m;
-    }
-    case 4: {
-      row::MergeStatus m;
-      m.version = in.integral<std::uint16_t>();
-      m.vehicle = in.string();
-      m.request_id = in.integral<std::uint64_t>();
-      m.phase = static_cast<row::MergePhase>(in.integral<std::uint8_t>());
-      m.reason = static_cast<row::StatusReason>(in.integral<std::uint8_t>());
-      m.stamp = stamp(in);
-      return m;
-    }
-    case 5: {
-      row::ClockTick m;
-      m.step = in.integral<std::uint64_t>();
-      m.time = stamp(in);
-      m.expected_samples = in.integral<std::uint32_t>();
-      return m;
-    }
-    default: {
-      row::StepReport m;
-      m.vehicle = in.string();
-      m.step = in.integral<std::uint64_t>();
-      m.samples_written = in.integral<std::uint32_t>();
-      return m;
-    }
+    case 0: return decode_alternative<0>(in);
+    case 1: return decode_alternative<1>(in);
+    case 2: return decode_alternative<2>(in);
+    case 3: return decode_alternative<3>(in);
+    case 4: return decode_alternative<4>(in);
+    case 5: return decode_alternative<5>(in);
+    default: return decode_alternative<6>(in);
   }
 }
 
@@ -126,6 +87,19 @@ class SampleWriter {
   }
   SampleWriter& stamp(row::Time t) { return integral(static_cast<std::int64_t>(t.count())); }
   SampleWriter& boolean(bool b) { return integral(static_cast<std::uint8_t>(b ? 1 : 0)); }
+  /// One field of the table, as read_field reads it.
+  SampleWriter& field(const std::string& s) { return string(s); }
+  SampleWriter& field(row::Time t) { return stamp(t); }
+  SampleWriter& field(bool b) { return boolean(b); }
+  SampleWriter& field(double d) { return number(d); }
+  template <typename T, std::enable_if_t<std::is_integral_v<T> || std::is_enum_v<T>, int> = 0>
+  SampleWriter& field(T v) {
+    if constexpr (std::is_enum_v<T>) {
+      return integral(static_cast<std::uint8_t>(v));
+    } else {
+      return integral(v);
+    }
+  }
   const std::string& bytes() const noexcept { return bytes_; }
 
  private:
@@ -136,25 +110,8 @@ class SampleWriter {
 inline std::string encode_sample(const row::Message& m, row::Time now) {
   SampleWriter w;
   w.integral(static_cast<std::uint64_t>(now.count())).integral(static_cast<std::uint8_t>(m.index()));
-  if (const auto* s = std::get_if<row::VehicleState>(&m)) {
-    w.string(s->id).integral(s->seq).stamp(s->stamp).number(s->position_m).integral(s->lane).integral(s->target_lane);
-    w.number(s->speed_mps).number(s->accel_mps2).number(s->lateral_progress);
-  } else if (const auto* i = std::get_if<row::MergeIntent>(&m)) {
-    w.string(i->vehicle).integral(i->from_lane).integral(i->to_lane).stamp(i->since).boolean(i->active).stamp(i->stamp);
-  } else if (const auto* r = std::get_if<row::MergeRequest>(&m)) {
-    w.integral(r->version).integral(r->request_id).string(r->from).string(r->to).integral(r->target_lane);
-    w.stamp(r->sent_at).number(r->gap_m);
-  } else if (const auto* a = std::get_if<row::MergeResponse>(&m)) {
-    w.integral(a->version).integral(a->request_id).string(a->from).string(a->to).integral(a->decision);
-    w.integral(a->reason).stamp(a->sent_at);
-  } else if (const auto* st = std::get_if<row::MergeStatus>(&m)) {
-    w.integral(st->version).string(st->vehicle).integral(st->request_id).integral(st->phase).integral(st->reason);
-    w.stamp(st->stamp);
-  } else if (const auto* c = std::get_if<row::ClockTick>(&m)) {
-    w.integral(c->step).stamp(c->time).integral(c->expected_samples);
-  } else if (const auto* p = std::get_if<row::StepReport>(&m)) {
-    w.string(p->vehicle).integral(p->step).integral(p->samples_written);
-  }
+  std::visit([&w](const auto& x) { row::for_each_field(x, [&w](const char*, const auto& field) { w.field(field); }); },
+             m);
   return w.bytes();
 }
 
