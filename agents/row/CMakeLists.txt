@@ -21,6 +21,11 @@ add_executable(row main.cpp cmd_areas.cpp cmd_simulate.cpp cmd_scenario.cpp cmd_
   plan_options.cpp option_checks.cpp fleet_run.cpp children.cpp signals.cpp cmd_security.cpp cmd_experiment.cpp cmd_conform.cpp)
 target_link_libraries(row PRIVATE row_hosts row::fleet row::sim row::transport row::trace row::experiment row::conform row::io CLI11::CLI11 nlohmann_json::nlohmann_json)
 row_set_warnings(row)
+if(ROW_WITH_FASTDDS)
+  # The vehicles' Fast DDS participants ask the kernel for their thread id on every packet: `row` answers from a
+  # per-thread cache (src/transport/fastdds/tid_cache.cpp).
+  target_link_libraries(row PRIVATE row::fastdds_tid_cache)
+endif()
 # row bench (docs/performance.md): the measuring is in bench/ (row::bench).
 target_sources(row PRIVATE cmd_bench.cpp)
 target_link_libraries(row PRIVATE row::bench)

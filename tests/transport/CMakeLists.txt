@@ -1,10 +1,10 @@
 # The queue between the vendor threads and the vehicle, and its wake filter: no DDS, no process.
 row_add_test(test_incoming_queue test_incoming_queue.cpp LIBS row::transport LABELS transport)
 if(ROW_WITH_FASTDDS)
-  # The adapter's thread id cache (participant_setup.cpp): a unit test, no participant is created.
-  row_add_test(test_fastdds_thread_id test_fastdds_thread_id.cpp LIBS row::transport_fastdds fastrtps
+  # The thread id cache an executable opts into (row::fastdds_tid_cache, tid_cache.cpp): a unit test, no participant
+  # is created.
+  row_add_test(test_fastdds_thread_id test_fastdds_thread_id.cpp LIBS row::fastdds_tid_cache ${CMAKE_DL_LIBS}
                LABELS "transport;fastdds")
-  target_include_directories(test_fastdds_thread_id PRIVATE ${PROJECT_SOURCE_DIR}/src/transport/fastdds)
 endif()
 
 # The conformance suite: one executable, registered once per backend. DDS runs go through scripts/netns-run (a

@@ -1,5 +1,5 @@
-// The Fast DDS adapter answers syscall(SYS_gettid) from a per-thread cache
-// (src/transport/fastdds/participant_setup.cpp, docs/performance.md "Lockstep speed"): the answer must be the kernel's
+// An executable that links row::fastdds_tid_cache answers syscall(SYS_gettid) from a per-thread cache
+// (src/transport/fastdds/tid_cache.cpp, docs/performance.md "Lockstep speed"): the answer must be the kernel's
 // id of the calling thread in every thread and in a child after fork(), and every other system call must pass through
 // unchanged, results and errno included.
 #include <dlfcn.h>
@@ -13,12 +13,7 @@
 #include <chrono>
 #include <thread>
 
-#include "participant_setup.hpp"
-
 namespace {
-
-// Keeps participant_setup.o (where the definition of syscall() lives) in this executable, as in `row`.
-[[maybe_unused]] auto* const adapter_entry = &row::transport::fastdds::participant_qos;
 
 long kernel_tid() { return static_cast<long>(::gettid()); }  // glibc's gettid() does not go through syscall()
 

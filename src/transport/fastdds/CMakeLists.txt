@@ -52,3 +52,12 @@ target_link_libraries(row_transport_fastdds
   PRIVATE row_fastdds_wire fastrtps fastcdr row::io)
 set_target_properties(row_transport_fastdds PROPERTIES POSITION_INDEPENDENT_CODE ON)
 row_set_warnings(row_transport_fastdds)
+
+# row::fastdds_tid_cache: a definition of the C library's syscall() that answers SYS_gettid from a per-thread cache
+# (tid_cache.cpp, docs/performance.md "Lockstep speed"). An executable opts in by linking it (`row` does); no
+# library defines syscall() for the programs that link it.
+add_library(row_fastdds_tid_cache OBJECT tid_cache.cpp)
+add_library(row::fastdds_tid_cache ALIAS row_fastdds_tid_cache)
+target_link_libraries(row_fastdds_tid_cache PRIVATE ${CMAKE_DL_LIBS})
+set_target_properties(row_fastdds_tid_cache PROPERTIES POSITION_INDEPENDENT_CODE ON)
+row_set_warnings(row_fastdds_tid_cache)
