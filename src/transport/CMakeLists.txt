@@ -1,9 +1,11 @@
 # Transport layers:
-#   row_transport_base   the seam itself (queue, status, QoS table, network configuration, segments): no vendor
+#   row_transport_base   the seam itself (queue, status, QoS table, network configuration, segments, the checks
+#                        of a configuration every adapter makes): no vendor
 #                        code. Adapters link it. Validation and channel faults are row::protocol's.
 #   row_transport_<v>    one adapter per vendor, in its own folder, built when ROW_WITH_<V> is ON.
 #   row_transport        the factory, the in-process backend and the Transport facade. Links the adapters.
-add_library(row_transport_base STATIC status.cpp incoming_queue.cpp qos.cpp network_config.cpp segments.cpp)
+add_library(row_transport_base STATIC status.cpp incoming_queue.cpp qos.cpp network_config.cpp segments.cpp
+  config_checks.cpp)
 add_library(row::transport_base ALIAS row_transport_base)
 target_include_directories(row_transport_base PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)

@@ -100,4 +100,23 @@ bool SegmentPeers::alive(const VehicleId& id) const {
   return segments_of_.count(id) > 0;
 }
 
+void SegmentHandover::moved_to(std::int32_t k) {
+  retiring_.erase(k);  // back into a segment it was leaving: its writer is current again
+  if (segment_ && *segment_ != k) retiring_[*segment_] = handover_writes;
+  segment_ = k;
+}
+
+std::vector<std::int32_t> SegmentHandover::wrote() {
+  std::vector<std::int32_t> done;
+  for (auto it = retiring_.begin(); it != retiring_.end();) {
+    if (--it->second > 0) {
+      ++it;
+      continue;
+    }
+    done.push_back(it->first);
+    it = retiring_.erase(it);
+  }
+  return done;
+}
+
 }  // namespace row::transport

@@ -1,5 +1,7 @@
 # The queue between the vendor threads and the vehicle, and its wake filter: no DDS, no process.
 row_add_test(test_incoming_queue test_incoming_queue.cpp LIBS row::transport LABELS transport)
+# The checks of a configuration every DDS adapter makes (config_checks.hpp): no DDS.
+row_add_test(test_config_checks test_config_checks.cpp LIBS row::transport_base LABELS transport)
 if(ROW_WITH_FASTDDS)
   # The thread id cache an executable opts into (row::fastdds_tid_cache, tid_cache.cpp): a unit test, no participant
   # is created.

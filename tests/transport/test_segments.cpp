@@ -167,6 +167,50 @@ TEST(SegmentPeers, DroppingASegmentLosesThePeersHeardOnlyThere) {
   EXPECT_EQ(peers.drop_segment(2), 0u);
 }
 
+// ---- SegmentHandover: when the writer of a segment left is deleted ----
+
+TEST(SegmentHandover, TheWriterLeftIsDeletedAtTheFortiethWriteInTheNewSegmentNotBefore) {
+  SegmentHandover h;
+  EXPECT_FALSE(h.current().has_value());
+  EXPECT_TRUE(h.move_needed(3));
+  h.moved_to(3);
+  EXPECT_TRUE(h.wrote().empty());  // the first segment leaves nothing behind
+  h.moved_to(4);
+  EXPECT_EQ(h.current(), 4);
+  for (int i = 1; i < SegmentHandover::handover_writes; ++i) EXPECT_TRUE(h.wrote().empty()) << "write " << i;
+  EXPECT_EQ(h.wrote(), std::vector<std::int32_t>{3});  // write 40
+  EXPECT_TRUE(h.wrote().empty());
+}
+
+TEST(SegmentHandover, BackIntoASegmentBeingLeftItsWriterIsCurrentAgain) {
+  SegmentHandover h;
+  h.moved_to(3);
+  h.moved_to(4);
+  for (int i = 0; i < 10; ++i) (void)h.wrote();
+  h.moved_to(3);  // back: 3 is current, 4 retires from now
+  for (int i = 1; i < SegmentHandover::handover_writes; ++i) EXPECT_TRUE(h.wrote().empty()) << "write " << i;
+  EXPECT_EQ(h.wrote(), std::vector<std::int32_t>{4});
+}
+
+TEST(SegmentHandover, TwoSegmentsLeftRetireInSegmentOrder) {
+  SegmentHandover h;
+  h.moved_to(5);
+  h.moved_to(4);
+  h.moved_to(3);  // 5 and 4 both retire, 40 writes from their own move
+  for (int i = 1; i < SegmentHandover::handover_writes; ++i) EXPECT_TRUE(h.wrote().empty());
+  EXPECT_EQ(h.wrote(), (std::vector<std::int32_t>{4, 5}));
+}
+
+TEST(SegmentHandover, AMoveWhoseReadersFailedIsNeededAgain) {
+  SegmentHandover h;
+  h.moved_to(2);
+  h.readers_begin();
+  EXPECT_TRUE(h.move_needed(2));  // a reader was not made: the next move to 2 retries it
+  h.readers_done();
+  EXPECT_FALSE(h.move_needed(2));
+  EXPECT_TRUE(h.move_needed(1));
+}
+
 // ---- Transport: the move on publish and the sender check of segment partitions (a scripted backend) ----
 
 class ScriptedBackend final : public Backend {

@@ -3,8 +3,9 @@
 /// @brief The project's own message values: what vehicles say to each other, independent of any DDS vendor.
 ///
 /// Each struct mirrors one topic of idl/row/messages.idl field by field; row/protocol/message_fields.hpp lists the
-/// fields once, and the adapters, the trace codec, equality and the fuzz decoders are written from that table. Units are SI and in the field names. Positions are of the front bumper along the road, lanes are
-/// numbered from 0 (Fig 11: L0..L3; the two-lane scenario of Fig 2 uses L1 as the original lane and L2 as the target).
+/// fields once, and the adapters, the trace codec, equality and the fuzz decoders are written from that table. Units
+/// are SI and in the field names. Positions are of the front bumper along the road, lanes are numbered from 0 (Fig 11:
+/// L0..L3; the two-lane scenario of Fig 2 uses L1 as the original lane and L2 as the target).
 
 #include <cstdint>
 #include <string>

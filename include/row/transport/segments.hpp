@@ -17,6 +17,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <string>
 #include <string_view>
@@ -78,6 +79,39 @@ class SegmentPeers {
   std::shared_ptr<IncomingQueue> queue_;
   mutable std::mutex mutex_;
   std::map<VehicleId, std::set<std::int32_t>> segments_of_;  // alive peers -> the segments that have them alive
+};
+
+/// @brief The hand-over of a vehicle's state writer from segment to segment, written once for both adapters (each
+/// keeps its own vendor entities and asks this which to make and which to delete). Not thread-safe: an adapter
+/// calls it under its segment lock.
+///
+/// A move to segment k makes k's writer current; the writer of the segment left is deleted after handover_writes
+/// more samples written in k, so that a reader that hears both segments has matched the new writer before the old
+/// one is disposed (the hand-over is then silent, SegmentPeers). A move back into a segment being left makes its
+/// writer current again. A move whose readers were not all made is retried by the next move to the same segment.
+class SegmentHandover {
+ public:
+  /// Samples written in the new segment before the writer of the segment left is deleted: 2 s at the vehicles'
+  /// 20 Hz.
+  static constexpr int handover_writes = 40;
+
+  /// @return the current segment; none before the first move.
+  std::optional<std::int32_t> current() const noexcept { return segment_; }
+  /// @return whether a move to `k` has anything to do (another segment, or readers still missing).
+  bool move_needed(std::int32_t k) const noexcept { return segment_ != k || readers_pending_; }
+  /// The writer of `k` exists: `k` is current, the segment left starts retiring.
+  void moved_to(std::int32_t k);
+  /// The readers of the current segment's range are being made (begin) or all made (done).
+  void readers_begin() noexcept { readers_pending_ = true; }
+  void readers_done() noexcept { readers_pending_ = false; }
+  /// @brief One sample was written in the current segment.
+  /// @return the segments whose writers are to be deleted now, in segment order. Allocates when there are some.
+  std::vector<std::int32_t> wrote();
+
+ private:
+  std::optional<std::int32_t> segment_;
+  bool readers_pending_ = false;          // the last move did not make every reader of its range
+  std::map<std::int32_t, int> retiring_;  // segment left -> samples before its writer is deleted
 };
 
 }  // namespace row::transport

@@ -15,19 +15,11 @@
 #include "cyclonedds/status_mapping.hpp"
 #include "cyclonedds/topic_qos.hpp"
 #include "cyclonedds/wire_conversion.hpp"
+#include "row/transport/config_checks.hpp"
 #include "row/transport/segments.hpp"
 
 namespace row::transport::cyclonedds {
 namespace {
-
-/// Largest domain id whose default RTPS port mapping (7400 + 250 * id + ...) fits in a UDP port.
-constexpr int max_domain_id = 232;
-
-/// Road segments (BackendConfig::segment_length_m): how many more vehicle_state samples a vehicle writes (in its new
-/// segment) before it deletes the writer of the segment it left. Until then the old writer stays alive, so that a
-/// reader that hears both segments has matched the new writer before the old one is disposed (the handover is then
-/// silent, SegmentPeers); 40 samples are 2 s at the 20 Hz of the vehicles.
-constexpr int handover_writes = 40;
 
 /// @return the index of topic `t` in the per-topic arrays.
 constexpr std::size_t index_of(Topic t) noexcept { return static_cast<std::size_t>(t); }
@@ -35,22 +27,6 @@ constexpr std::size_t index_of(Topic t) noexcept { return static_cast<std::size_
 /// @return an Error for a QoS or listener object Cyclone could not allocate.
 Error allocation_error(const char* what) {
   return Error{Status::vendor_error, std::string{"cyclonedds: cannot allocate "} + what};
-}
-
-/// @brief Checks the parts of `config` this backend relies on.
-/// @return std::nullopt when usable, otherwise Error{invalid_argument} naming the bad field.
-std::optional<Error> check_config(const BackendConfig& config) {
-  if (config.domain_id < 0 || config.domain_id > max_domain_id) {
-    return Error{Status::invalid_argument, "cyclonedds: domain_id " + std::to_string(config.domain_id) +
-                                               " is outside 0.." + std::to_string(max_domain_id)};
-  }
-  if (config.max_instances <= 0) {
-    return Error{Status::invalid_argument, "cyclonedds: max_instances must be positive"};
-  }
-  if (config.liveliness_lease.count() <= 0) {
-    return Error{Status::invalid_argument, "cyclonedds: liveliness_lease must be positive"};
-  }
-  return std::nullopt;
 }
 
 /// @return true when `config` asks to read topic `t`.
@@ -124,14 +100,14 @@ class CycloneBackend final : public Backend {
   const char* vendor() const noexcept override { return "cyclonedds"; }
 
   /// @brief Cyclone 0.10 cannot change the PARTITION of an existing writer or reader, so: a writer per segment
-  /// written (the new one is made, and written to, before the old one is deleted handover_writes samples later) and
-  /// a reader per segment read (the new neighbour's reader is made before the one out of range is deleted).
+  /// written (the new one is made, and written to, before the old one is deleted: SegmentHandover) and a reader per
+  /// segment read (the new neighbour's reader is made before the one out of range is deleted).
   Status move_to_segment(std::int32_t k) override {
     if (!segmented_) {
       return Status::ok;
     }
     const std::lock_guard<std::mutex> lock{segment_mutex_};
-    if (segment_ == k && !readers_pending_) {
+    if (!handover_.move_needed(k)) {
       return Status::ok;
     }
     if (state_writers_.count(k) == 0) {
@@ -146,13 +122,9 @@ class CycloneBackend final : public Backend {
       }
       state_writers_.emplace(k, writer);
     }
-    retiring_.erase(k);  // back into a segment it was leaving: its writer is current again
-    if (segment_ && *segment_ != k) {
-      retiring_[*segment_] = handover_writes;
-    }
-    segment_ = k;
+    handover_.moved_to(k);
     if (subscribes(config_, Topic::vehicle_state)) {
-      readers_pending_ = true;  // until every reader of the new range is there (a failed move is retried)
+      handover_.readers_begin();  // until every reader of the new range is there (a failed move is retried)
       for (const std::int32_t j : segments_read(k)) {
         if (state_readers_.count(j) == 0) {
           if (const Status s = create_segment_reader(j); s != Status::ok) {
@@ -169,7 +141,7 @@ class CycloneBackend final : public Backend {
         segment_peers_.drop_segment(it->first);
         it = state_readers_.erase(it);
       }
-      readers_pending_ = false;
+      handover_.readers_done();
     }
     return Status::ok;
   }
@@ -223,25 +195,20 @@ class CycloneBackend final : public Backend {
     return std::nullopt;
   }
 
-  /// @brief Writes a VehicleState with the writer of the current segment, then retires the writers of segments left
-  /// handover_writes samples ago. @return unavailable before the first move_to_segment.
+  /// @brief Writes a VehicleState with the writer of the current segment, then deletes the writers of the segments
+  /// whose hand-over is over (SegmentHandover). @return unavailable before the first move_to_segment.
   Status write_in_segment(const Message& message) {
     const std::lock_guard<std::mutex> lock{segment_mutex_};
-    if (!segment_) {
+    const auto segment = handover_.current();
+    if (!segment) {
       return Status::unavailable;
     }
-    const Status s = to_status(write_message(state_writers_.at(*segment_), message));
-    for (auto it = retiring_.begin(); it != retiring_.end();) {
-      if (--it->second > 0) {
-        ++it;
-        continue;
-      }
-      auto w = state_writers_.find(it->first);
-      if (w != state_writers_.end()) {
+    const Status s = to_status(write_message(state_writers_.at(*segment), message));
+    for (const std::int32_t left : handover_.wrote()) {
+      if (auto w = state_writers_.find(left); w != state_writers_.end()) {
         dds_delete(w->second);  // disposes its instance in that segment's readers (autodispose)
         state_writers_.erase(w);
       }
-      it = retiring_.erase(it);
     }
     return s;
   }
@@ -278,10 +245,8 @@ class CycloneBackend final : public Backend {
   BackendConfig config_;
   bool segmented_ = false;
   std::mutex segment_mutex_;  // guards the members below
-  std::optional<std::int32_t> segment_;
-  bool readers_pending_ = false;                        // the last move did not make every reader of its range
+  SegmentHandover handover_;
   std::map<std::int32_t, dds_entity_t> state_writers_;  // segment -> its vehicle_state writer
-  std::map<std::int32_t, int> retiring_;                // segment left -> samples before its writer is deleted
   std::map<std::int32_t, SegmentReader> state_readers_;
   std::array<std::unique_ptr<ReaderListener>, topic_count> listeners_{};
   dds_entity_t participant_ = 0;
@@ -295,7 +260,7 @@ BackendOrError make_backend(const BackendConfig& config, std::shared_ptr<Incomin
   if (!queue) {
     return Error{Status::invalid_argument, "cyclonedds: the incoming queue is null"};
   }
-  if (auto error = check_config(config)) {
+  if (auto error = check_config(config, "cyclonedds")) {
     return std::move(*error);
   }
   auto xml = domain_config_xml(config);

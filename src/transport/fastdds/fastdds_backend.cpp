@@ -20,6 +20,7 @@
 #include "guarded_type.hpp"
 #include "participant_setup.hpp"
 #include "reader_listener.hpp"
+#include "row/transport/config_checks.hpp"
 #include "row/transport/segments.hpp"
 #include "row_fastdds_wire/messagesPubSubTypes.h"
 #include "status_mapping.hpp"
@@ -33,16 +34,9 @@ using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
 
 namespace {
 
-/// The largest domain id whose RTPS ports (7400 + 250 * id + offsets) still fit in 16 bits.
-constexpr int max_domain_id = 232;
 /// How long a closing backend waits for its reliable samples to be acknowledged, at most (a peer that died and is
 /// not yet removed never acknowledges).
 constexpr int linger_ms = 500;
-/// Road segments: samples written in the new segment before the writer of the segment left is deleted (2 s at
-/// 20 Hz; the same as the Cyclone DDS adapter, docs/transport.md).
-constexpr int handover_writes = 40;
-/// Caps max_instances so that max_instances * depth stays far inside the int32 Fast DDS uses.
-constexpr std::int32_t max_instances_limit = 1 << 20;
 
 /// @return every Topic, in enum order.
 constexpr std::array<Topic, topic_count> all_topics{Topic::vehicle_state,  Topic::merge_intent, Topic::merge_request,
@@ -61,28 +55,6 @@ dds::TypeSupport type_support(Topic topic) {
     case Topic::step_report: return dds::TypeSupport(new GuardedType<wire::StepReportPubSubType>());
   }
   return dds::TypeSupport();
-}
-
-/// @return an Error when `config` or `queue` cannot make a backend, else nothing.
-std::optional<Error> check_arguments(const BackendConfig& config, const IncomingQueue* queue) {
-  if (queue == nullptr) return Error{Status::invalid_argument, "fastdds: no incoming queue"};
-  if (config.domain_id < 0 || config.domain_id > max_domain_id) {
-    return Error{Status::invalid_argument, "fastdds: domain_id " + std::to_string(config.domain_id) +
-                                               " is outside 0.." + std::to_string(max_domain_id)};
-  }
-  if (config.max_instances <= 0 || config.max_instances > max_instances_limit) {
-    return Error{Status::invalid_argument,
-                 "fastdds: max_instances must be in 1.." + std::to_string(max_instances_limit)};
-  }
-  if (config.liveliness_lease.count() <= 0) {
-    return Error{Status::invalid_argument, "fastdds: liveliness_lease must be positive"};
-  }
-  for (Topic t : config.subscriptions) {
-    if (static_cast<std::size_t>(t) >= topic_count) {
-      return Error{Status::invalid_argument, "fastdds: a subscription names no topic"};
-    }
-  }
-  return std::nullopt;
 }
 
 /// @return one flag per topic: whether `subscriptions` (empty: all) asks for a reader.
@@ -140,10 +112,11 @@ class FastddsBackend final : public Backend {
 
   /// @brief Road segments, the same way as the Cyclone DDS adapter (docs/transport.md): a publisher (PARTITION
   /// s<k>.<id>) and vehicle_state writer per segment written, the new one made and written to at once, the old one
-  /// deleted handover_writes samples later; a subscriber (PARTITION s<j>, s<j>.*) with the vehicle_state reader and
-  /// its watch reader per segment read, the new neighbour's made before the one out of range is deleted. Their peer
-  /// events go through SegmentPeers. (Publisher::set_qos of PARTITION, which Fast DDS 2.9 allows, deadlocked
-  /// inside Fast DDS, in PDP::addWriterProxyData, with several participants in one process: not used.)
+  /// deleted SegmentHandover::handover_writes samples later; a subscriber (PARTITION s<j>, s<j>.*) with the
+  /// vehicle_state reader and its watch reader per segment read, the new neighbour's made before the one out of range
+  /// is deleted. Their peer events go through SegmentPeers. (Publisher::set_qos of PARTITION, which Fast DDS 2.9
+  /// allows, deadlocked inside Fast DDS, in PDP::addWriterProxyData, with several participants in one process: not
+  /// used.)
   Status move_to_segment(std::int32_t k) override;
 
  private:
@@ -156,7 +129,7 @@ class FastddsBackend final : public Backend {
     dds::Subscriber* subscriber = nullptr;
     std::unique_ptr<ReaderListener> listener;
   };
-  /// @brief Writes `state` in the current segment, then deletes the writers left handover_writes samples ago.
+  /// @brief Writes `state` in the current segment, then deletes the writers whose hand-over is over.
   Status write_in_segment(const VehicleState& state);
   /// @brief Makes segment `j`'s subscriber and readers (segment_mutex_ held). @return ok or why not.
   Status open_segment_readers(std::int32_t j);
@@ -180,10 +153,8 @@ class FastddsBackend final : public Backend {
   dds::Topic* state_topic_ = nullptr;  // the vehicle_state topic, when segmented
   SegmentPeers segment_peers_{queue_};
   std::mutex segment_mutex_;  // guards the members below
-  std::optional<std::int32_t> segment_;
-  bool readers_pending_ = false;                          // the last move did not make every reader of its range
+  SegmentHandover handover_;
   std::map<std::int32_t, SegmentWriter> state_writers_;   // segment -> its vehicle_state writer
-  std::map<std::int32_t, int> retiring_;                  // segment left -> samples before its writer is deleted
   std::map<std::int32_t, SegmentReaders> state_readers_;  // segment read -> its readers
   /// Listeners of deleted segment readers: kept until the participant is gone, in case Fast DDS still runs a
   /// callback of theirs (a few hundred bytes per segment ever read).
@@ -192,19 +163,15 @@ class FastddsBackend final : public Backend {
 
 Status FastddsBackend::write_in_segment(const VehicleState& state) {
   const std::lock_guard<std::mutex> lock(segment_mutex_);
-  if (!segment_) return Status::unavailable;  // before the first move_to_segment
+  const auto segment = handover_.current();
+  if (!segment) return Status::unavailable;  // before the first move_to_segment
   auto sample = to_wire(state);
-  const Status s = to_status(state_writers_.at(*segment_).writer->write(&sample, dds::HANDLE_NIL));
-  for (auto it = retiring_.begin(); it != retiring_.end();) {
-    if (--it->second > 0) {
-      ++it;
-      continue;
-    }
-    if (auto w = state_writers_.find(it->first); w != state_writers_.end()) {
+  const Status s = to_status(state_writers_.at(*segment).writer->write(&sample, dds::HANDLE_NIL));
+  for (const std::int32_t left : handover_.wrote()) {
+    if (auto w = state_writers_.find(left); w != state_writers_.end()) {
       close(w->second);
       state_writers_.erase(w);
     }
-    it = retiring_.erase(it);
   }
   return s;
 }
@@ -250,7 +217,7 @@ Status FastddsBackend::open_segment_readers(std::int32_t j) {
 Status FastddsBackend::move_to_segment(std::int32_t k) {
   if (!segmented_) return Status::ok;
   const std::lock_guard<std::mutex> lock(segment_mutex_);
-  if (segment_ == k && !readers_pending_) return Status::ok;
+  if (!handover_.move_needed(k)) return Status::ok;
   if (state_writers_.count(k) == 0) {
     dds::PublisherQos qos = dds::PUBLISHER_QOS_DEFAULT;
     const std::string name = segment_writer_partition(k, config_.partition);
@@ -266,11 +233,9 @@ Status FastddsBackend::move_to_segment(std::int32_t k) {
     }
     state_writers_.emplace(k, w);
   }
-  retiring_.erase(k);  // back into a segment it was leaving: its writer is current again
-  if (segment_ && *segment_ != k) retiring_[*segment_] = handover_writes;
-  segment_ = k;
+  handover_.moved_to(k);
   if (!subscribes_state_) return Status::ok;
-  readers_pending_ = true;  // until every reader of the new range is there (a failed move is retried)
+  handover_.readers_begin();  // until every reader of the new range is there (a failed move is retried)
   for (const std::int32_t j : segments_read(k)) {
     if (state_readers_.count(j) == 0) {
       if (const Status s = open_segment_readers(j); s != Status::ok) return s;
@@ -285,7 +250,7 @@ Status FastddsBackend::move_to_segment(std::int32_t k) {
     segment_peers_.drop_segment(it->first);
     it = state_readers_.erase(it);
   }
-  readers_pending_ = false;
+  handover_.readers_done();
   return Status::ok;
 }
 
@@ -367,7 +332,8 @@ std::optional<Error> FastddsBackend::open_topic(Topic topic, const BackendConfig
 }  // namespace
 
 BackendOrError make_backend(const BackendConfig& config, std::shared_ptr<IncomingQueue> queue) {
-  if (auto error = check_arguments(config, queue.get())) return *error;
+  if (!queue) return Error{Status::invalid_argument, "fastdds: no incoming queue"};
+  if (auto error = check_config(config, "fastdds")) return *error;
   auto qos = participant_qos(config);
   if (auto* error = std::get_if<Error>(&qos)) return *error;
   auto backend = std::make_unique<FastddsBackend>(std::move(queue));
