@@ -12,7 +12,8 @@
 namespace row::cli {
 namespace {
 
-constexpr const char* kFields = R"(Output fields (metres unless stated; speeds in m/s; Params: Section 5.1 defaults):
+constexpr const char* output_fields =
+    R"(Output fields (metres unless stated; speeds in m/s; Params: Section 5.1 defaults):
   a_ego_brake_mps2         Eq 1-2/4-2: braking deceleration assumed for the ego as a follower
   a_f2_brake_mps2          Eq 6-2: braking deceleration assumed for f2
   forbidden_l1             Eq 4-1: F(l1,ego), l1's forbidden area behind it
@@ -42,7 +43,7 @@ void add_areas(CLI::App& app, Context& context) {
   };
   auto options = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("areas", "Print the forbidden and negotiable areas (Eq 1, 4-7) and RSS distances");
-  cmd->footer(kFields);
+  cmd->footer(output_fields);
   const CLI::Validator speed = finite_in(0.0, Params{}.v_max_mps);
   cmd->add_option("--v-ego", options->v_ego, "speed of the merging vehicle, m/s")->capture_default_str()->check(speed);
   cmd->add_option("--v-l1", options->v_l1, "speed of the leader in the original lane, m/s")

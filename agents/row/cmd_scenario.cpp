@@ -19,9 +19,9 @@ struct ComposeSettings {
   std::string vendor_config;   ///< the vendor XML inside the image
   bool vendor_config_given = false;
 };
-constexpr const char* kImageScenario = "/usr/share/row/docker-scenario.textproto";  // docker/Dockerfile copies it
-constexpr const char* kContainerConfig = "/usr/share/row/config/cyclonedds-container.xml";
-constexpr const char* kFleetService = "fleet";
+constexpr const char* image_scenario_path = "/usr/share/row/docker-scenario.textproto";  // docker/Dockerfile copies it
+constexpr const char* container_config = "/usr/share/row/config/cyclonedds-container.xml";
+constexpr const char* fleet_service = "fleet";
 
 /// A service name this command writes: ^[a-z0-9][a-z0-9_-]*$. Stricter than the compose specification
 /// ([a-zA-Z0-9._-]+): a service's name is also its containers' DNS name on the network, where case does not count
@@ -42,7 +42,7 @@ std::vector<std::string> compose_problems(const scenario::Plan& plan, const Comp
   std::set<std::string> vendors;
   for (const auto& v : plan.vehicles) {
     const auto& id = v.setup.id;
-    if (id == kFleetService) {
+    if (id == fleet_service) {
       problems.push_back("vehicle id '" + id + "' is the name of the fleet's own service");
     } else if (!is_service_name(id)) {
       problems.push_back("vehicle id '" + id + "' is not a service name this command writes ([a-z0-9][a-z0-9_-]*)");
@@ -106,7 +106,7 @@ std::string compose_yaml(const scenario::Plan& plan, const ComposeSettings& sett
          "  image: row\n"
          "  networks: [fleet]\n"
          "services:\n";
-  write_service(out, kFleetService, {"fleet", settings.image_scenario, "--no-spawn", "--quiet"}, settings);
+  write_service(out, fleet_service, {"fleet", settings.image_scenario, "--no-spawn", "--quiet"}, settings);
   for (const auto& v : plan.vehicles) {
     write_service(out, v.setup.id, {"vehicle", "--scenario", settings.image_scenario, "--id", v.setup.id}, settings);
   }
@@ -119,8 +119,8 @@ std::string compose_yaml(const scenario::Plan& plan, const ComposeSettings& sett
 void add_scenario(CLI::App& app, Context& context) {
   auto files = std::make_shared<std::vector<std::string>>();
   auto compose = std::make_shared<ComposeSettings>();
-  compose->image_scenario = kImageScenario;
-  compose->vendor_config = kContainerConfig;
+  compose->image_scenario = image_scenario_path;
+  compose->vendor_config = container_config;
   CLI::App* cmd = app.add_subcommand("scenario", "Scenario files");
   CLI::App* check = cmd->add_subcommand("check", "Check scenario files; problems as file:line:column: message");
   check->add_option("files", *files, "scenario files")->required();

@@ -6,7 +6,7 @@ namespace row::experiment {
 namespace {
 
 // The tag of Table 2 keys (bits 48-63): distinct from every point_key, whose strategy field is 0 or 1.
-constexpr std::uint64_t kTable2Tag = 0x7AB2;
+constexpr std::uint64_t table2_tag = 0x7AB2;
 
 }  // namespace
 
@@ -19,7 +19,7 @@ std::vector<FailurePoint> table2_points() {
 }
 
 std::uint64_t failure_point_key(const FailurePoint& point) noexcept {
-  return (kTable2Tag << 48U) | static_cast<std::uint64_t>(std::llround(point.flow_veh_h));
+  return (table2_tag << 48U) | static_cast<std::uint64_t>(std::llround(point.flow_veh_h));
 }
 
 sim::FailureTrialSetup failure_setup(const sim::FailureTrialSetup& base, const FailurePoint& point,

@@ -102,13 +102,13 @@ void StderrProgress::advanced(std::size_t done, std::size_t total) {
   done_ = done;
   total_ = total;
   if (!tty_ || total == 0) return;
-  constexpr int kWidth = 40;
+  constexpr int bar_width = 40;
   const double share = static_cast<double>(done) / static_cast<double>(total);
-  const int filled = static_cast<int>(share * kWidth);
+  const int filled = static_cast<int>(share * bar_width);
   const double elapsed = wall_seconds() - started_s_;
   const double eta = done > 0 ? elapsed * static_cast<double>(total - done) / static_cast<double>(done) : 0.0;
   std::string bar(static_cast<std::size_t>(filled), '#');
-  bar.resize(kWidth, '.');
+  bar.resize(bar_width, '.');
   std::fprintf(stderr, "\r%s [%s] %5.1f%%  %zu/%zu trials  %.0f s, ~%.0f s left ", title_.c_str(), bar.c_str(),
                100.0 * share, done, total, elapsed, eta);
   std::fflush(stderr);

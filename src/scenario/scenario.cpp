@@ -82,7 +82,7 @@ bool known_vendor(const std::string& v) { return v == "cyclonedds" || v == "fast
 
 /// Every text field of a scenario (name, vendor, ids, prefixes, expectation names): at most this many bytes of
 /// valid UTF-8. A name reaches file names, trace headers and summary lines.
-constexpr std::size_t kMaxTextBytes = 256;
+constexpr std::size_t max_text_bytes = 256;
 
 /// @return whether `s` is well-formed UTF-8 (no overlong forms, no surrogates, nothing beyond U+10FFFF).
 bool valid_utf8(const std::string& s) {
@@ -111,7 +111,7 @@ bool valid_utf8(const std::string& s) {
 
 /// Appends to `out` a problem for every enum field of `m` (nested messages included) whose number the schema does
 /// not name (the text format takes `strategy: 7` for an enum), and for every text field that is longer than
-/// kMaxTextBytes or not valid UTF-8. `tree`: where the fields of `m` stood, or null.
+/// max_text_bytes or not valid UTF-8. `tree`: where the fields of `m` stood, or null.
 void check_fields(const google::protobuf::Message& m, const google::protobuf::TextFormat::ParseInfoTree* tree,
                   const std::string& file, std::vector<Problem>& out) {
   using google::protobuf::FieldDescriptor;
@@ -136,9 +136,9 @@ void check_fields(const google::protobuf::Message& m, const google::protobuf::Te
       } else if (f->cpp_type() == FieldDescriptor::CPPTYPE_STRING) {
         const std::string text =
             f->is_repeated() ? reflection->GetRepeatedString(m, f, i) : reflection->GetString(m, f);
-        if (text.size() > kMaxTextBytes) {
+        if (text.size() > max_text_bytes) {
           problem(f->name() + " is " + std::to_string(text.size()) + " bytes long, more than " +
-                  std::to_string(kMaxTextBytes));
+                  std::to_string(max_text_bytes));
         } else if (!valid_utf8(text)) {
           problem(f->name() + " is not valid UTF-8");
         }
@@ -173,9 +173,9 @@ void check_overlaps(const Plan& plan, const std::vector<int>& lines, const std::
   }
 }
 
-constexpr LaneIndex kLaneCount = 4;  // L0..L3 (Fig 11); the seam's validation allows the same
+constexpr LaneIndex lane_count = 4;  // L0..L3 (Fig 11); the seam's validation allows the same
 // Positions the seam accepts: a vehicle beyond would have every state refused as out_of_range.
-const double kMaxAbsPosition = ValidationLimits{}.max_abs_position_m;
+const double position_bound_m = ValidationLimits{}.max_abs_position_m;
 
 }  // namespace
 
@@ -243,15 +243,15 @@ class VehicleChecks {
   void check(const VehicleSetup& v, int line) {
     if (!valid_vehicle_id(v.id)) r_.problem(line, "vehicle id '" + v.id + "' is not 1..31 of [A-Za-z0-9_-]");
     if (!ids_.insert(v.id).second) r_.problem(line, "vehicle id '" + v.id + "' is used twice");
-    if (v.lane < 0 || v.lane >= kLaneCount) r_.problem(line, "lane " + std::to_string(v.lane) + " is not 0..3");
+    if (v.lane < 0 || v.lane >= lane_count) r_.problem(line, "lane " + std::to_string(v.lane) + " is not 0..3");
     if (!speed_in_range(v.speed_mps, p_) || !speed_in_range(v.desired_speed_mps, p_)) {
       r_.problem(line, "vehicle '" + v.id + "': speeds must lie in [0, v_max]");
     }
-    if (!(std::abs(v.position_m) <= kMaxAbsPosition)) {
+    if (!(std::abs(v.position_m) <= position_bound_m)) {
       r_.problem(line, "vehicle '" + v.id + "': position must be finite, within +-1e7 m");
     }
     if (v.role == Role::merging &&
-        (v.target_lane < 0 || v.target_lane >= kLaneCount || std::abs(v.target_lane - v.lane) != 1)) {
+        (v.target_lane < 0 || v.target_lane >= lane_count || std::abs(v.target_lane - v.lane) != 1)) {
       r_.problem(line, "vehicle '" + v.id + "': target_lane must be a lane next to lane " + std::to_string(v.lane));
     }
     if (v.role == Role::driving && !(v.consent_probability >= 0.0 && v.consent_probability <= 1.0)) {
@@ -328,8 +328,8 @@ std::optional<sim::TrafficSpec> traffic_spec(Reader& r, const pb::Traffic& in, i
   }
   // Within the seam's range, where a spacing of a few metres is far above the doubles' resolution: further out,
   // x -= spacing may leave x unchanged and generate_traffic would never end.
-  if (!(std::abs(spec.from_m) <= kMaxAbsPosition && std::abs(spec.to_m) <= kMaxAbsPosition && spec.from_m < spec.to_m &&
-        spec.to_m - spec.from_m <= 1.0e5)) {
+  if (!(std::abs(spec.from_m) <= position_bound_m && std::abs(spec.to_m) <= position_bound_m &&
+        spec.from_m < spec.to_m && spec.to_m - spec.from_m <= 1.0e5)) {
     r.problem(line, "traffic needs from_m < to_m within +-1e7 m, at most 100 km apart");
     return std::nullopt;
   }

@@ -5,7 +5,7 @@ namespace {
 
 // The fault's own stream: Rng(seed) would repeat the traffic's seeds (merge_trial_vehicles draws them from
 // mt19937_64(seed)), so the seed is mixed with a constant first.
-constexpr std::uint64_t kFaultStream = 0x7AB1E2FA11u;
+constexpr std::uint64_t fault_stream = 0x7AB1E2FA11u;
 
 std::uint64_t mix(std::uint64_t z) noexcept {
   z += 0x9E3779B97F4A7C15ULL;
@@ -17,7 +17,7 @@ std::uint64_t mix(std::uint64_t z) noexcept {
 double between(Rng& rng, double lo, double hi) noexcept { return lo + (hi - lo) * rng.uniform(); }
 
 // Beyond the cap, a move already under way is still followed to its outcome, for at most this long.
-constexpr Duration kOutcomeGrace = std::chrono::seconds{30};
+constexpr Duration outcome_grace = std::chrono::seconds{30};
 
 }  // namespace
 
@@ -32,7 +32,7 @@ const char* to_string(FailureState s) noexcept {
 }
 
 void draw_failure(FailureTrialSetup& s, std::uint64_t seed, const FailureRanges& r) {
-  Rng rng(mix(seed ^ kFaultStream));
+  Rng rng(mix(seed ^ fault_stream));
   s.f2_speed_mps = between(rng, r.f2_speed_min_mps, r.f2_speed_max_mps);
   s.accel_start_s = between(rng, r.accel_start_min_s, r.accel_start_max_s);
   s.accel_mps2 = between(rng, r.accel_min_mps2, r.accel_max_mps2);
@@ -77,7 +77,7 @@ FailureTrialResult run_failure_trial(const FailureTrialSetup& s, std::uint64_t s
   world.on_sent = [&](const Message& msg, Time) { referee.observe(msg); };  // states: judged below
   for (;;) {
     const bool moving = ego.stats().started_at.has_value();
-    if (world.now() >= s.time_cap + (moving ? kOutcomeGrace : Duration{})) break;
+    if (world.now() >= s.time_cap + (moving ? outcome_grace : Duration{})) break;
     world.step();
     ++r.steps;
     world.states(states);

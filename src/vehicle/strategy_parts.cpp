@@ -10,31 +10,31 @@
 namespace row {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-// Gains of the gap-following controller: desired relative speed = kPosition * position error (capped), then
-// acceleration = kSpeed * speed error. Critically damped enough to settle in a gap without overshooting into it.
-constexpr double kPosition = 0.25;  // 1/s
-constexpr double kSpeed = 0.8;      // 1/s
+constexpr double unbounded = std::numeric_limits<double>::infinity();
+// Gains of the gap-following controller: desired relative speed = position_gain * position error (capped), then
+// acceleration = speed_gain * speed error. Critically damped enough to settle in a gap without overshooting into it.
+constexpr double position_gain = 0.25;  // 1/s
+constexpr double speed_gain = 0.8;      // 1/s
 // A gap is usable when the ego's front can stand anywhere in a window at least this long.
-constexpr double kWindowMargin = 3.0;  // m
+constexpr double window_margin_m = 3.0;  // m
 
 double clamp_speed(double v, const Params& p) { return std::clamp(v, 0.0, p.v_max_mps); }
 
 // The window [lo, hi] of ego front-bumper positions in which the ego clears the follower's required area and the
 // leader's forbidden area, at the gap's speed.
 struct Window {
-  double lo = -kInf;
-  double hi = kInf;
+  double lo = -unbounded;
+  double hi = unbounded;
   double speed = 0.0;
 };
 
 double rear_requirement(double v_ego, double v_f, bool refused, bool rss, const Params& p) {
-  if (rss) return rss_rear(v_ego, v_f, p).value_or(kInf);
-  return (refused ? negotiable_boundary_f2(v_ego, v_f, p) : forbidden_f2(v_ego, v_f, p)).value_or(kInf);
+  if (rss) return rss_rear(v_ego, v_f, p).value_or(unbounded);
+  return (refused ? negotiable_boundary_f2(v_ego, v_f, p) : forbidden_f2(v_ego, v_f, p)).value_or(unbounded);
 }
 
 double front_requirement(double v_ego, double v_l, bool rss, const Params& p) {
-  return (rss ? rss_front(v_ego, v_l, p) : forbidden_l2(v_ego, v_l, p)).value_or(kInf);
+  return (rss ? rss_front(v_ego, v_l, p) : forbidden_l2(v_ego, v_l, p)).value_or(unbounded);
 }
 
 }  // namespace
@@ -50,13 +50,13 @@ GapScene at_lane_speed(const GapScene& scene) noexcept {
 }
 
 double follow_limit(const VehicleState& ego, const Perceived* leader, const Params& p) noexcept {
-  if (leader == nullptr) return kInf;
+  if (leader == nullptr) return unbounded;
   const double gap = gap_ahead(ego, leader->state, p);
   const double needed = forbidden_area(leader->state.speed_mps, ego.speed_mps, p.rho_s, p).value_or(0.0);
-  if (gap >= needed + 2.0 * ego.speed_mps * 0.1 + 1.0) return kInf;  // comfortably outside: no limit
-  if (gap < needed) return -p.a_max_brake_mps2;                      // inside the forbidden area: brake hard
+  if (gap >= needed + 2.0 * ego.speed_mps * 0.1 + 1.0) return unbounded;  // comfortably outside: no limit
+  if (gap < needed) return -p.a_max_brake_mps2;                           // inside the forbidden area: brake hard
   // Close to the boundary: do not close in faster than the leader.
-  return std::min(p.a_max_accel_mps2, kSpeed * (leader->state.speed_mps - ego.speed_mps)) - 0.5;
+  return std::min(p.a_max_accel_mps2, speed_gain * (leader->state.speed_mps - ego.speed_mps)) - 0.5;
 }
 
 double adjustment_acceleration(const VehicleState& ego, LaneIndex origin, LaneIndex target, const Perception& perceived,
@@ -74,7 +74,7 @@ double adjustment_acceleration(const VehicleState& ego, LaneIndex origin, LaneIn
   const Neighbours own = find_neighbours(ego, origin, origin, perceived, p.search_horizon_m);
   const double l1_limit_position = own.l1 ? own.l1->state.position_m - p.vehicle_length_m -
                                                 forbidden_l1(ego.speed_mps, own.l1->state.speed_mps, p).value_or(0.0)
-                                          : kInf;
+                                          : unbounded;
 
   double lane_speed = ego.speed_mps;
   if (!lane.empty()) {
@@ -102,8 +102,8 @@ double adjustment_acceleration(const VehicleState& ego, LaneIndex origin, LaneIn
     const bool was_refused = follower && refused.count(follower->state.id) > 0;
     w.lo = follower_x + p.vehicle_length_m + rear_requirement(v_merge, follower_v, was_refused, rss, p);
     w.hi = std::min(w.hi, l1_limit_position);
-    if (!(w.hi - w.lo >= 2.0 * kWindowMargin)) continue;
-    const double target_position = std::clamp(ego.position_m, w.lo + kWindowMargin, w.hi - kWindowMargin);
+    if (!(w.hi - w.lo >= 2.0 * window_margin_m)) continue;
+    const double target_position = std::clamp(ego.position_m, w.lo + window_margin_m, w.hi - window_margin_m);
     if (!best_target || std::abs(target_position - ego.position_m) < std::abs(*best_target - ego.position_m)) {
       best_target = target_position;
       best_speed = w.speed;
@@ -112,13 +112,13 @@ double adjustment_acceleration(const VehicleState& ego, LaneIndex origin, LaneIn
 
   double desired_speed;
   if (best_target) {
-    const double relative = std::clamp(kPosition * (*best_target - ego.position_m), -p.drop_back_speed_delta_mps,
+    const double relative = std::clamp(position_gain * (*best_target - ego.position_m), -p.drop_back_speed_delta_mps,
                                        p.drop_back_speed_delta_mps);
     desired_speed = clamp_speed(best_speed + relative, p);
   } else {
     desired_speed = clamp_speed(lane_speed - p.drop_back_speed_delta_mps, p);
   }
-  double a = std::clamp(kSpeed * (desired_speed - ego.speed_mps), -p.comfort_brake_mps2, p.a_max_accel_mps2);
+  double a = std::clamp(speed_gain * (desired_speed - ego.speed_mps), -p.comfort_brake_mps2, p.a_max_accel_mps2);
   return std::min(a, follow_limit(ego, own.l1, p));
 }
 

@@ -18,8 +18,8 @@ std::unique_ptr<ResponderPolicy> make_policy(const VehicleSetup& s) {
 }
 
 // How strongly a silent answer is shown: a mild deceleration (consent) or a clear acceleration (reject).
-constexpr double kSilentConsentAccel = -0.5;  // m/s^2
-constexpr double kSilentRejectAccel = 1.0;    // m/s^2
+constexpr double silent_consent_accel_mps2 = -0.5;  // m/s^2
+constexpr double silent_reject_accel_mps2 = 1.0;    // m/s^2
 
 }  // namespace
 
@@ -57,7 +57,7 @@ double Vehicle::driving_acceleration(Time now, const Perception& perceived) {
   const Params& p = params_;
   double a = std::clamp(0.8 * (setup_.desired_speed_mps - state_.speed_mps), -p.comfort_brake_mps2, p.a_max_accel_mps2);
   if (shown_answer_ && now < shown_until_ && (!fault_ || fault_->shows_silent_answers())) {
-    a = *shown_answer_ == Answer::silent_reject ? kSilentRejectAccel : std::min(a, kSilentConsentAccel);
+    a = *shown_answer_ == Answer::silent_reject ? silent_reject_accel_mps2 : std::min(a, silent_consent_accel_mps2);
   }
   // Keep out of the forbidden area of the vehicle ahead in this lane (a merging vehicle counts from the moment its
   // lateral move starts, A4), and of the vehicle this one granted its negotiable area to.

@@ -26,7 +26,7 @@ class Rng {
   double normal() noexcept {
     const double u1 = 1.0 - uniform();  // (0, 1]: log is finite
     const double u2 = uniform();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * kPi * u2);
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * pi * u2);
   }
 
   /// @return a log-normal variate exp(mu + sigma Z) (Eq 8).
@@ -36,7 +36,7 @@ class Rng {
   Rng split() noexcept { return Rng(engine_()); }
 
  private:
-  static constexpr double kPi = 3.14159265358979323846;
+  static constexpr double pi = 3.14159265358979323846;
   std::mt19937_64 engine_;
 };
 
