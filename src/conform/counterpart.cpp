@@ -97,13 +97,14 @@ void Counterpart::step() {
   std::vector<VehicleState> states;
   for (const auto& [id, f] : fakes_) states.push_back(f.state);
   if (peer_state_) states.push_back(*peer_state_);
-  referee_.judge(now_, states);
+  referee_.judge(now_ + plan_.step, states);  // the time the fakes' new positions hold
 }
 
 void Counterpart::publish_fakes() {
+  // Stamped with the time their positions hold, the end of the step, as a vehicle stamps its state (t_k+1).
   for (auto& [id, f] : fakes_) {
     if (!f.publishing) continue;
-    f.state.stamp = now_;
+    f.state.stamp = now_ + plan_.step;
     ++f.state.seq;
     transport_.publish(f.state, now_);
   }

@@ -280,8 +280,20 @@ Verdict returns_when_f2_accelerates(Counterpart& kit) {
               seconds_text(ended->first));
 }
 
+/// The IUT's wish to change lanes starts at its scene's merge_after_s (protocol.md 2.1 step 1).
+Time wish_of_peer(const Counterpart& kit) {
+  for (const auto& v : kit.plan().vehicles) {
+    if (v.setup.id == kit.peer()) return v.setup.merge_after;
+  }
+  return Time{};
+}
+
 Verdict yields_to_earlier_intent(Counterpart& kit) {
   const VehicleId rival(kit_rival);
+  // An intent shown before the wish could tie with the rival's (both `since` 0), and a tie goes to the smaller id:
+  // the verdict would depend on the IUT's id. The scene's wish starts after the rival's intent, so that a conforming
+  // IUT's intent is always the later one.
+  const Time wish = wish_of_peer(kit);
   const Time until = kit.now() + request_bound;
   std::optional<std::pair<Time, MergeStatus>> yielded;
   kit.run_until(until, [&] {
@@ -290,6 +302,12 @@ Verdict yields_to_earlier_intent(Counterpart& kit) {
     }
     return !peer_requests(kit).empty() || kit.peer_move_start().has_value();
   });
+  for (const auto& [at, i] : kit.heard_of<MergeIntent>()) {
+    if (i.vehicle == kit.peer() && i.active && i.since < wish) {
+      return fail("MergeIntent", "since", "an intent from the wish on (merge_after_s " + seconds_text(wish) + ")",
+                  "since " + seconds_text(i.since), at);
+    }
+  }
   const std::string expected =
       "no request and no lateral move into lane 2 while " + rival + "'s earlier intent contends";
   for (const auto& [at, r] : peer_requests(kit)) {

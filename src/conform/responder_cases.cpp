@@ -5,6 +5,8 @@
 
 #include "case_steps.hpp"
 #include "row/conform/cases.hpp"
+#include "row/protocol/requester.hpp"
+#include "row/vehicle/perception.hpp"
 
 namespace row::conform {
 namespace {
@@ -28,6 +30,40 @@ MergeRequest ask_peer(Counterpart& kit) {
   const Time deadline = request.sent_at + kit.params().feedback_window + grace(kit);
   kit.run_until(deadline, [&] { return !answers_from_peer(kit, 1).empty(); });
   return request;
+}
+
+/// What the kit's ego sees of f2 (the IUT) now, as a merging vehicle of the product reads it (NewStrategy): its
+/// newest state fresh, accelerating or decelerating beyond the tolerance.
+ResponderObservation observe_peer(const Counterpart& kit) {
+  ResponderObservation o;
+  const auto& f2 = kit.peer_state();
+  if (!f2) return o;
+  const double tolerance = kit.params().accel_tolerance_mps2;
+  o.stream_fresh = stream_fresh(Perceived{*f2, false}, kit.now(), kit.params());
+  o.accelerating = f2->accel_mps2 > tolerance;
+  o.decelerating = f2->accel_mps2 < -tolerance;
+  return o;
+}
+
+/// Sends request 1 to the IUT and judges its answer with the product's requester rules (RequesterSession, as the
+/// product's merging vehicle drives it each step): a response, or f2's motion (acceleration a reject, deceleration
+/// a consent), or at the window's end silence (acquiescence only while f2 is fresh and not accelerating).
+/// @return the session, ended.
+RequesterSession negotiate_with_peer(Counterpart& kit) {
+  RequesterSession session(request_from_ego(kit, 1, kit.peer()), kit.params().feedback_window);
+  kit.send(session.request());
+  std::size_t heard = 0;
+  while (!session.ended()) {
+    kit.step();
+    const auto answers = answers_from_peer(kit, 1);
+    for (; heard < answers.size() && !session.ended(); ++heard)
+      (void)session.on_response(answers[heard].second, kit.now());
+    const ResponderObservation seen = observe_peer(kit);
+    if (!session.ended() && !seen.stream_fresh) session.abort(kit.now());
+    if (!session.ended()) session.on_observation(seen, kit.now());
+    session.on_deadline(kit.now(), seen);
+  }
+  return session;
 }
 
 }  // namespace
@@ -168,19 +204,16 @@ Verdict keeps_publishing_state(Counterpart& kit) {
 }
 
 Verdict keeps_out_of_granted_area(Counterpart& kit) {
-  const MergeRequest request = ask_peer(kit);
-  const auto answers = answers_from_peer(kit, 1);
-  StatusReason why = StatusReason::consented;
-  if (answers.empty()) {
-    const auto& f2 = kit.peer_state();
-    if (!f2 || f2->accel_mps2 > kit.params().accel_tolerance_mps2) {
-      return inconclusive("f2 answered by accelerating (a silent reject): nothing was granted");
-    }
-    why = StatusReason::acquiesced;
-  } else if (answers.front().second.decision == Decision::reject) {
-    return inconclusive("f2 rejected (" + std::string(to_string(answers.front().second.reason)) +
-                        "): nothing was granted");
+  const RequesterSession session = negotiate_with_peer(kit);
+  const MergeRequest& request = session.request();
+  const SessionEnd end = *session.end();
+  if (end != SessionEnd::consented && end != SessionEnd::acquiesced) {
+    const auto& r = session.response();
+    return inconclusive(std::string("the negotiation ended ") + to_string(end) +
+                        (r ? std::string(" (") + to_string(r->reason) + ")" : std::string()) + " at " +
+                        seconds_text(session.ended_at()) + ": nothing was granted");
   }
+  const StatusReason why = end == SessionEnd::consented ? StatusReason::consented : StatusReason::acquiesced;
   MergeStatus started;
   started.vehicle = VehicleId(kit_ego);
   started.request_id = request.request_id;

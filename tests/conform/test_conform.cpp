@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <condition_variable>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <mutex>
@@ -93,13 +94,17 @@ const CaseInfo& info_of(const std::string& name) {
   throw std::out_of_range(name);
 }
 
-/// Runs one case against this project's vehicle `peer` (with `fault`) in-process. @return the verdict.
-Verdict play(const std::string& name, FaultSetup fault = {}) {
+/// Runs one case against this project's vehicle `peer` (with `fault`) in-process; `iut_only` changes the IUT's own
+/// setup in the plan it runs (the kit keeps the scene's). @return the verdict.
+Verdict play(const std::string& name, FaultSetup fault = {},
+             const std::function<void(VehicleSetup&)>& iut_only = nullptr) {
   const CaseInfo& info = info_of(name);
   const VehicleId peer = info.role == Role::responder ? "iut_f2" : "iut_ego";
   const scenario::Plan plan = scene_plan(info.scene, peer, fault);
   std::size_t index = 0;
   while (plan.vehicles[index].setup.id != peer) ++index;
+  scenario::Plan iut_plan = plan;
+  if (iut_only) iut_only(iut_plan.vehicles[index].setup);
   auto bus = std::make_shared<transport::InprocBus>();
   transport::BackendConfig kit_config;
   kit_config.participant_name = "row-conform";
@@ -115,7 +120,7 @@ Verdict play(const std::string& name, FaultSetup fault = {}) {
   std::thread iut([&] {
     fleet::RunnerOptions options;
     options.wait_bound = std::chrono::milliseconds{50};  // a frozen vehicle's wall-clock stay (no clock ticks here)
-    fleet::LockstepVehicle runner(plan, index, *iut_t, steady_wall(), options);
+    fleet::LockstepVehicle runner(iut_plan, index, *iut_t, steady_wall(), options);
     fleet::RunClock c{[&] { return clock.now(); }, [&](Time t) { clock.sleep_until(1, t); }};
     std::string why;
     runner.run_realtime(stop, c, why);
@@ -247,6 +252,26 @@ TEST(AgainstFaults, AResponderThatAcceleratesAfterConsent) {
                  "VehicleState.accel_mps2");
 }
 
+// The kit judges a negotiation with the product's requester rules (RequesterSession): a responder that answers by
+// accelerating (a human-like responder's silent reject) granted nothing, even though it is silent and its
+// acceleration ends with the window: the case cannot judge, and says so.
+TEST(AgainstFaults, ASilentRejectByAccelerationGrantsNothing) {
+  const Verdict v = play("responder.keeps_out_of_granted_area", {}, [](VehicleSetup& s) {
+    s.responder = ResponderKind::human;
+    s.consent_probability = 0.0;
+  });
+  std::cout << v.line() << '\n';
+  EXPECT_EQ(v.outcome, Outcome::inconclusive) << v.line();
+  EXPECT_NE(v.line().find("ended rejected"), std::string::npos) << v.line();
+}
+
+// An intent shown before the scene's wish would tie with the rival's at `since` 0, and the tie would go by id: the
+// kit names that instead, whatever the IUT's id.
+TEST(AgainstFaults, AnIntentBeforeTheWishIsNamedNotJudgedByTheTie) {
+  expect_failure(play("merging.yields_to_earlier_intent", {}, [](VehicleSetup& s) { s.merge_after = Time{0}; }),
+                 "MergeIntent.since");
+}
+
 TEST(AgainstFaults, AMergerThatMovesBeforeTheAnswer) {
   expect_failure(play("merging.waits_for_consent", fault(FaultKind::merge_before_answer)),
                  "expected no lateral move before");
@@ -269,6 +294,20 @@ struct KitAndIut {
         std::get<std::unique_ptr<transport::Transport>>(transport::Transport::open("inproc", config, bus)));
   }
 };
+
+TEST(Counterpart, AFakesStateIsStampedWithTheTimeItsPositionHolds) {
+  const scenario::Plan plan = scene_plan("merging", "iut_ego");
+  KitAndIut t;
+  Time manual{};
+  Counterpart kit(plan, "iut_ego", *t.kit, KitClock{[&] { return manual; }, [&](Time at) { manual = at; }});
+  const double x0 = kit.fake(VehicleId(kit_f2)).state.position_m;
+  kit.step();  // step 0: from 0 to one step
+  const VehicleState& f2 = kit.fake(VehicleId(kit_f2)).state;
+  EXPECT_EQ(f2.stamp, plan.step);
+  EXPECT_DOUBLE_EQ(f2.position_m, x0 + f2.speed_mps * to_seconds(plan.step));  // it cruises: no acceleration
+  kit.step();
+  EXPECT_EQ(kit.fake(VehicleId(kit_f2)).state.stamp, 2 * plan.step);
+}
 
 TEST(Join, AnIutStartedWithJoinReportsReadyAndStartsOnTheKitsTickZero) {
   const scenario::Plan plan = scene_plan("merging", "iut_ego");

@@ -4,9 +4,10 @@
 /// scene's rate over a Transport, and a log of everything the implementation under test (IUT) wrote.
 ///
 /// Each step k (run time t_k = k * step) the counterpart drains the transport, logs each arrival with t_k, feeds
-/// the Referee (row/vehicle/referee.hpp) with every negotiation message and, after the fakes have moved, with the
-/// newest state of every vehicle, then publishes the fakes' states stamped t_k. Messages the case sends are stamped
-/// t_k too, so that they lie on the scene's step grid like every vehicle's. Not thread-safe: one case owns it.
+/// the Referee (row/vehicle/referee.hpp) with every negotiation message, moves the fakes to t_k+1, publishes their
+/// states stamped t_k+1 (the time their positions hold, as every vehicle stamps its state) and judges the newest
+/// state of every vehicle at t_k+1. Messages the case sends are stamped t_k, so that they lie on the scene's step
+/// grid like every vehicle's. Not thread-safe: one case owns it.
 ///
 /// @code
 ///   Counterpart kit(plan, "f2", transport, clock);
