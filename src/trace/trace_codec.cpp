@@ -14,17 +14,12 @@ namespace {
 constexpr std::int64_t ns(Time t) noexcept { return t.count(); }
 constexpr Time time_of(std::int64_t n) noexcept { return Time{n}; }
 
-// A field of the table (row/protocol/message_fields.hpp) into its record: times as nanoseconds, enumerations and
-// versions as uint32, strings and numbers as they are.
+// A field of the table (row/protocol/message_fields.hpp) into its record: strings as they are, everything else as
+// the number it travels as (enumerations and versions widen to the record's uint32).
 const std::string& out(const std::string& s) noexcept { return s; }
-std::int64_t out(Time t) noexcept { return ns(t); }
-template <typename T, std::enable_if_t<std::is_arithmetic_v<T> || std::is_enum_v<T>, int> = 0>
+template <typename T, std::enable_if_t<!std::is_same_v<T, std::string>, int> = 0>
 auto out(T v) noexcept {
-  if constexpr (std::is_enum_v<T>) {
-    return static_cast<std::uint32_t>(v);
-  } else {
-    return v;
-  }
+  return as_number(v);
 }
 
 #define ROW_TO_TRACE(member, wire, trace) o.set_##trace(out(v.member));
@@ -90,11 +85,7 @@ bool in(std::string& member, const std::string& o, const char*, std::string&) {
   member = o;
   return true;
 }
-bool in(Time& member, std::int64_t o, const char*, std::string&) noexcept {
-  member = time_of(o);
-  return true;
-}
-template <typename T, typename O, std::enable_if_t<std::is_arithmetic_v<T> || std::is_enum_v<T>, int> = 0>
+template <typename T, typename O, std::enable_if_t<!std::is_same_v<T, std::string>, int> = 0>
 bool in(T& member, O o, const char* topic, std::string& why) {
   if constexpr (std::is_enum_v<T>) {
     if (o > limit_of(T{}).last) {
@@ -107,7 +98,7 @@ bool in(T& member, O o, const char* topic, std::string& why) {
       return false;
     }
   }
-  member = static_cast<T>(o);
+  member = from_number<T>(o);
   return true;
 }
 

@@ -81,9 +81,37 @@
 #define ROW_TRACED_MESSAGES(Y) Y(VehicleState) Y(MergeIntent) Y(MergeRequest) Y(MergeResponse) Y(MergeStatus)
 // clang-format on
 
+#include <cstdint>
+#include <type_traits>
+
 #include "row/protocol/messages.hpp"
 
 namespace row {
+
+/// @return a field that is not a string as the number it travels as: a Time as int64 nanoseconds, an enumeration as
+/// its raw octet (whether or not it names an enumerator), a number as it is.
+template <typename T>
+constexpr auto as_number(T v) noexcept {
+  if constexpr (std::is_same_v<T, Time>) {
+    return static_cast<std::int64_t>(v.count());
+  } else if constexpr (std::is_enum_v<T>) {
+    return static_cast<std::underlying_type_t<T>>(v);
+  } else {
+    static_assert(std::is_arithmetic_v<T>, "a field is a string, a Time, an enumeration or a number");
+    return v;
+  }
+}
+
+/// @return the field of type T that travels as the number `n` (as_number's inverse; an enumeration keeps any raw
+/// number: validation judges the range).
+template <typename T, typename N>
+constexpr T from_number(N n) noexcept {
+  if constexpr (std::is_same_v<T, Time>) {
+    return Time{static_cast<std::int64_t>(n)};
+  } else {
+    return static_cast<T>(n);
+  }
+}
 
 #define ROW_FIELD_VISIT(member, wire, trace) f(#wire, m.member);
 #define ROW_DEFINE_FOR_EACH_FIELD(T)       \

@@ -19,26 +19,17 @@ std::string copy(const char* s) { return s != nullptr ? std::string{s} : std::st
 /// @return true when s holds no '\0' (it would end the C string early).
 bool no_nul(const std::string& s) noexcept { return s.find('\0') == std::string::npos; }
 
-// A field of the table (row/protocol/message_fields.hpp) onto the C type: strings borrowed, times as nanoseconds,
-// enumerations as their raw octet, numbers as they are.
+// A field of the table (row/protocol/message_fields.hpp) onto the C type and back: strings borrowed (and copied
+// back), everything else as the number it travels as.
 char* out(const std::string& s) noexcept { return borrow(s); }
-std::int64_t out(Time t) noexcept { return static_cast<std::int64_t>(t.count()); }
-template <typename T, std::enable_if_t<std::is_arithmetic_v<T> || std::is_enum_v<T>, int> = 0>
+template <typename T, std::enable_if_t<!std::is_same_v<T, std::string>, int> = 0>
 auto out(T v) noexcept {
-  if constexpr (std::is_enum_v<T>) {
-    return static_cast<std::uint8_t>(v);
-  } else {
-    return v;
-  }
+  return as_number(v);
 }
-
-// A field of the C type into the table's member: strings copied, the enumerations' raw numbers kept (validation
-// checks the range).
 void in(std::string& member, const char* w) { member = copy(w); }
-void in(Time& member, std::int64_t w) noexcept { member = Time{w}; }
-template <typename T, typename W, std::enable_if_t<std::is_arithmetic_v<T> || std::is_enum_v<T>, int> = 0>
+template <typename T, typename W, std::enable_if_t<!std::is_same_v<T, std::string>, int> = 0>
 void in(T& member, W w) noexcept {
-  member = static_cast<T>(w);
+  member = from_number<T>(w);
 }
 
 }  // namespace

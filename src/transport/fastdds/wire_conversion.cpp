@@ -8,26 +8,17 @@
 namespace row::transport::fastdds {
 namespace {
 
-// A field of the table (row/protocol/message_fields.hpp) onto the generated type: times as nanoseconds,
-// enumerations as their raw octet, strings and numbers as they are.
+// A field of the table (row/protocol/message_fields.hpp) onto the generated type and back: strings as they are,
+// everything else as the number it travels as.
 const std::string& out(const std::string& s) noexcept { return s; }
-std::int64_t out(Time t) noexcept { return static_cast<std::int64_t>(t.count()); }
-template <typename T, std::enable_if_t<std::is_arithmetic_v<T> || std::is_enum_v<T>, int> = 0>
+template <typename T, std::enable_if_t<!std::is_same_v<T, std::string>, int> = 0>
 auto out(T v) noexcept {
-  if constexpr (std::is_enum_v<T>) {
-    return static_cast<std::uint8_t>(v);
-  } else {
-    return v;
-  }
+  return as_number(v);
 }
-
-// A field of the generated type into the table's member: the enumerations' raw numbers kept (validation checks the
-// range).
 void in(std::string& member, const std::string& w) { member = w; }
-void in(Time& member, std::int64_t w) noexcept { member = Time{w}; }
-template <typename T, typename W, std::enable_if_t<std::is_arithmetic_v<T> || std::is_enum_v<T>, int> = 0>
+template <typename T, typename W, std::enable_if_t<!std::is_same_v<T, std::string>, int> = 0>
 void in(T& member, W w) noexcept {
-  member = static_cast<T>(w);
+  member = from_number<T>(w);
 }
 
 /// @return the key string of a message, or null for a keyless topic.
