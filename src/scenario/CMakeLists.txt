@@ -8,7 +8,7 @@ add_custom_command(
   DEPENDS ${PROJECT_SOURCE_DIR}/idl/row/scenario.proto protobuf::protoc
   COMMENT "protoc idl/row/scenario.proto")
 add_library(row_scenario_proto STATIC ${_gen}/row/scenario.pb.cc)
-target_include_directories(row_scenario_proto PUBLIC ${_gen})
+target_include_directories(row_scenario_proto PUBLIC $<BUILD_INTERFACE:${_gen}>)
 target_link_libraries(row_scenario_proto PUBLIC protobuf::libprotobuf)
 set_target_properties(row_scenario_proto PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

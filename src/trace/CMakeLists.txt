@@ -10,7 +10,7 @@ add_custom_command(
   DEPENDS ${PROJECT_SOURCE_DIR}/idl/row/trace.proto protobuf::protoc
   COMMENT "protoc idl/row/trace.proto")
 add_library(row_trace_proto STATIC ${_gen}/row/trace.pb.cc)
-target_include_directories(row_trace_proto PUBLIC ${_gen})
+target_include_directories(row_trace_proto PUBLIC $<BUILD_INTERFACE:${_gen}>)
 target_link_libraries(row_trace_proto PUBLIC protobuf::libprotobuf)
 set_target_properties(row_trace_proto PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

@@ -1,0 +1,18 @@
+#!/bin/sh
+# install_example.sh CMAKE BUILD SOURCE NETNS_RUN: installs BUILD (cmake --install, DESTDIR staging under /tmp),
+# builds examples/own_loop against the staged tree with find_package(row), and runs it in-process and over
+# Cyclone DDS (in a network namespace of its own, domain 224). Exit 0 when both runs completed the lane change.
+set -eu
+cmake=$1 build=$2 src=$3 netns_run=$4
+work=$(mktemp -d /tmp/row-install-XXXXXX)
+trap 'rm -rf "$work"' EXIT
+DESTDIR=$work/stage "$cmake" --install "$build" --prefix /usr >"$work/install.log"
+"$cmake" -S "$src/examples/own_loop" -B "$work/own_loop" -DCMAKE_PREFIX_PATH="$work/stage/usr" >"$work/configure.log" ||
+  { cat "$work/configure.log"; exit 1; }
+"$cmake" --build "$work/own_loop" >"$work/build.log" 2>&1 || { tail -30 "$work/build.log"; exit 1; }
+# The example links only what it asked for: no Protobuf, no CLI.
+if grep -q protobuf "$work/own_loop/CMakeFiles/own_loop.dir/link.txt"; then
+  echo "own_loop links Protobuf, which the core and transport components do not need"; exit 1
+fi
+timeout -k 5 60 "$work/own_loop/own_loop" inproc
+timeout -k 5 120 "$netns_run" "$work/own_loop/own_loop" cyclonedds 224
