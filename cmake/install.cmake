@@ -45,7 +45,7 @@ function(row_install_package)
   endif()
   if("fleet" IN_LIST ROW_COMPONENTS)
     row_install_component(fleet rowFleetTargets row_scenario row_scenario_proto row_trace row_trace_proto row_fleet
-                          row_experiment row_conform)
+                          row_experiment row_conform row_security)
   endif()
   if("cli" IN_LIST ROW_COMPONENTS)
     row_install_component(cli rowCliTargets row)

@@ -19,7 +19,7 @@ row_set_warnings(row_hosts)
 
 add_executable(row main.cpp cmd_areas.cpp cmd_simulate.cpp cmd_scenario.cpp cmd_vehicle.cpp cmd_fleet.cpp cmd_trace.cpp
   plan_options.cpp option_checks.cpp fleet_run.cpp children.cpp signals.cpp cmd_security.cpp cmd_experiment.cpp cmd_conform.cpp)
-target_link_libraries(row PRIVATE row_hosts row::fleet row::sim row::transport row::trace row::experiment row::conform row::io CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(row PRIVATE row_hosts row::fleet row::sim row::transport row::trace row::experiment row::conform row::security row::io CLI11::CLI11 nlohmann_json::nlohmann_json)
 row_set_warnings(row)
 if(ROW_WITH_FASTDDS)
   # The vehicles' Fast DDS participants ask the kernel for their thread id on every packet: `row` answers from a

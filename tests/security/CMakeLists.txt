@@ -1,6 +1,8 @@
 # DDS Security (docs/security.md): one gtest executable that makes its own key material with `row security init`
 # and drives security_probe processes, registered once per vendor. Domain ids 120-129; through scripts/netns-run
 # (a network namespace of its own when root, where the capture test sniffs `lo`); serialised with the other DDS tests.
+# row::security, the documents and the openssl commands, with a recording runner instead of openssl (label core).
+row_add_test(test_key_material test_key_material.cpp LIBS row::security)
 add_executable(security_probe security_probe.cpp)
 target_link_libraries(security_probe PRIVATE row::transport)
 row_set_warnings(security_probe)
