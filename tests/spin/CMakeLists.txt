@@ -48,3 +48,17 @@ row_model_check(model_broken_recheck EXPECT violation PROPERTY P2_consent_no_for
 # be shut out.
 row_model_check(model_broken_busy_refusal EXPECT violation PROPERTY P5b_fcfs_winner
                 DEFINES ${ROW_MODEL_CHANNEL} -DCHECK_P5B)
+
+# P6 (CHECK_P6): no entry into the area of an f2 that decided against the request, whatever of its answer arrived:
+# protocol version 2's goal (issue 21). Version 1 keeps it only on a channel that neither loses nor delays a
+# response and with a responder that answers in words: each check names one way it breaks.
+set(ROW_MODEL_LOSSLESS -DMAX_LOSS=0 -DMAX_DUP=1 -DMAX_DELAY=0 -DMAX_STREAM_LOSS=1 -DMAX_GAP_LOSS=1 -DMAX_F2_MOVES=0)
+row_model_check(model_v1_p6_holds_without_loss_and_silence EXPECT pass
+                DEFINES ${ROW_MODEL_LOSSLESS} -DBUSY_RETRY -DNO_SILENT -DCHECK_P6 -DCHECK_P5B)
+# A reject lost or late past the window becomes acquiescence (the silence rule).
+row_model_check(model_v1_lost_reject_becomes_acquiescence EXPECT violation PROPERTY P6_no_entry_after_refusal
+                DEFINES ${ROW_MODEL_CHANNEL} -DBUSY_RETRY -DNO_SILENT -DCHECK_P6)
+# A silent consent to one requester reads as consent to the other too (an implicit answer is addressed to nobody).
+row_model_check(model_v1_implicit_consent_is_addressed_to_nobody EXPECT violation PROPERTY P6_no_entry_after_refusal
+                DEFINES -DMAX_LOSS=0 -DMAX_DUP=0 -DMAX_DELAY=0 -DMAX_STREAM_LOSS=0 -DMAX_GAP_LOSS=0 -DMAX_F2_MOVES=0
+                        -DBUSY_RETRY -DCHECK_P6)

@@ -14,11 +14,15 @@
  *   P4  every session ends by its deadline; every run ends (no deadlock: spin's end states; no livelock: T_MAX)
  *   P5  FCFS: the loser never enters while the winner contends (P5), and the winner is never shut out of the area by
  *       a grant the responder gave the loser (P5b)
+ *   P6  no entry into the area of an f2 that decided against the request, whatever of its answer reached the
+ *       merging vehicle (CHECK_P6): protocol version 2's goal (issue 21). Version 1 does not have it: its silence
+ *       rule turns a lost reject into acquiescence (model_v1_silence_under_loss finds it)
  *
  * Options (spin -DNAME): the broken variants BROKEN_ACQUIESCE, BROKEN_BUSY, BROKEN_TIE, BROKEN_RECHECK; the fixes and
  * planned behaviour NO_DECLINE (HEAD before the declined phase), BUSY_RETRY; bounds MAX_LOSS, MAX_DUP, MAX_DELAY, MAX_STREAM_LOSS, MAX_GAP_LOSS,
  * MAX_F2_MOVES, MAX_REQUESTS, START_SPREAD, MAX_INTENT_DELAY, INTENT_LOSS, GIVE_UP, T_MAX; NO_Pn switches a property
- * off, CHECK_P5B switches P5b on.
+ * off, CHECK_P5B switches P5b on, CHECK_P6 switches P6 on; NO_SILENT: f2 answers every request with a message
+ * (rational and probabilistic responders; no human-like silent answer).
  */
 
 /* ---- bounds (ticks: one tick is one lockstep step; the window is counted in ticks) ------------------------------ */
@@ -174,6 +178,11 @@ bool P5b_fcfs_winner = true;
 #else
 bool P5b_fcfs_winner = false;
 #endif
+#ifdef CHECK_P6
+bool P6_no_entry_after_refusal = true;
+#else
+bool P6_no_entry_after_refusal = false;
+#endif
 byte now = 0;
 byte turn = T_F2;
 
@@ -308,8 +317,10 @@ inline f2_handle() {
                  if   /* the policy: rational / probabilistic / human-like, any answer */
                  :: answered[r] = A_CONSENT
                  :: answered[r] = A_REJECT; answer_reason[r] = R_POLICY
+#ifndef NO_SILENT
                  :: answered[r] = A_SILENT_CONSENT
                  :: answered[r] = A_SILENT_REJECT
+#endif
                  fi
             fi;
             if
@@ -411,6 +422,10 @@ inline start_move(why) {
   /* P5: the FCFS loser does not enter while the winner contends */
   CHECK(P5_fcfs, !(true_prio(other(me), me) && (stage[other(me)] == S_ADJ || stage[other(me)] == S_NEG)
            && !refused[other(me)]));
+  /* P6: not into the area of an f2 that decided against this request (f2's decision, not what arrived of it) */
+  CHECK(P6_no_entry_after_refusal, sess_rid[me] == 0 ||
+        (answered[me * MAX_REQUESTS + sess_rid[me] - 1] != A_REJECT &&
+         answered[me * MAX_REQUESTS + sess_rid[me] - 1] != A_SILENT_REJECT));
   stage[me] = S_ACT; lat[me] = 0; following[me] = false;
   send(M_STATUS, me, F2, sess_rid[me], P_STARTED, R_NONE, false, NOBODY)
 }
