@@ -11,7 +11,10 @@
 namespace row {
 namespace {
 
-// How many members an aggregate has: the most initialisers `T{...}` takes (each converts to any member type).
+// How many members an aggregate has: the most initialisers `T{...}` takes (each converts to any member type). The
+// probes leave members out on purpose.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
 struct AnyField {
   template <typename U>
   operator U() const;  // unevaluated only
@@ -32,6 +35,7 @@ constexpr std::size_t member_count() {
     return sizeof...(A);
   }
 }
+#pragma GCC diagnostic pop
 template <typename T>
 std::size_t table_count() {
   std::size_t n = 0;
