@@ -62,3 +62,13 @@ row_model_check(model_v1_lost_reject_becomes_acquiescence EXPECT violation PROPE
 row_model_check(model_v1_implicit_consent_is_addressed_to_nobody EXPECT violation PROPERTY P6_no_entry_after_refusal
                 DEFINES -DMAX_LOSS=0 -DMAX_DUP=0 -DMAX_DELAY=0 -DMAX_STREAM_LOSS=0 -DMAX_GAP_LOSS=0 -DMAX_F2_MOVES=0
                         -DBUSY_RETRY -DCHECK_P6)
+
+# -DV2: a sketch of protocol version 2's recoverable answers (negotiation.pml's header): f2's state echoes its answer
+# to each open request and its grant holder; a requester whose response is lost takes the echo; no implicit answer
+# from motion; silence is never acquiescence. Every property, P6 included, holds under each fault set; and an entry
+# is still reachable (the properties are not kept by nobody ever moving).
+row_model_check(model_v2_channel EXPECT pass DEFINES ${ROW_MODEL_CHANNEL} -DBUSY_RETRY -DV2 -DCHECK_P6 -DCHECK_P5B)
+row_model_check(model_v2_environment EXPECT pass DEFINES ${ROW_MODEL_ENVIRONMENT} -DBUSY_RETRY -DV2 -DCHECK_P6)
+row_model_check(model_v2_mixed EXPECT pass DEFINES ${ROW_MODEL_MIXED} -DBUSY_RETRY -DV2 -DCHECK_P6 -DCHECK_P5B)
+row_model_check(model_v2_entry_reachable EXPECT violation PROPERTY Nobody_ever_enters
+                DEFINES ${ROW_MODEL_CHANNEL} -DBUSY_RETRY -DV2 -DCHECK_ENTRY_REACHABLE)

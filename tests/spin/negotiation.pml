@@ -21,7 +21,9 @@
  * Options (spin -DNAME): the broken variants BROKEN_ACQUIESCE, BROKEN_BUSY, BROKEN_TIE, BROKEN_RECHECK; the fixes and
  * planned behaviour NO_DECLINE (HEAD before the declined phase), BUSY_RETRY; bounds MAX_LOSS, MAX_DUP, MAX_DELAY, MAX_STREAM_LOSS, MAX_GAP_LOSS,
  * MAX_F2_MOVES, MAX_REQUESTS, START_SPREAD, MAX_INTENT_DELAY, INTENT_LOSS, GIVE_UP, T_MAX; NO_Pn switches a property
- * off, CHECK_P5B switches P5b on, CHECK_P6 switches P6 on; NO_SILENT: f2 answers every request with a message
+ * off, CHECK_P5B switches P5b on, CHECK_P6 switches P6 on; V2: a sketch of protocol version 2's recoverable answers
+ * (f2's state echoes its answer to each requester's open request and its grant holder; a requester whose response
+ * is lost takes the echo; no implicit answer from motion; silence is never acquiescence); NO_SILENT: f2 answers every request with a message
  * (rational and probabilistic responders; no human-like silent answer).
  */
 
@@ -183,6 +185,11 @@ bool P6_no_entry_after_refusal = true;
 #else
 bool P6_no_entry_after_refusal = false;
 #endif
+#ifdef CHECK_ENTRY_REACHABLE
+bool Nobody_ever_enters = true;   /* a check expects this violated: an entry is reachable (the others are not vacuous) */
+#else
+bool Nobody_ever_enters = false;
+#endif
 byte now = 0;
 byte turn = T_F2;
 
@@ -206,6 +213,9 @@ byte f2_accel = STEADY;                      /* sign of f2's acceleration this t
 /* f2's state stream as each merging vehicle perceives it */
 bool fresh[2];                               /* the newest state is younger than state_freshness */
 byte seen_accel[2];                          /* f2's acceleration in the newest state received */
+byte seen_answer[2];                         /* V2: f2's answer to my open request, echoed in its newest state */
+byte seen_reason[2];                         /* V2: its reason */
+byte seen_holder[2];                         /* V2: who holds f2's grant, in its newest state */
 
 /* ---- the merging vehicles: MergingBase / NewStrategy + RequesterSession + FCFS ------------------------------------ */
 byte start[2];                               /* tick at which it first wants to merge */
@@ -400,7 +410,18 @@ end_f2:
        do
        :: i < 2 ->
             if
-            :: fresh[i] = true; seen_accel[i] = f2_accel
+            :: fresh[i] = true; seen_accel[i] = f2_accel;
+#ifdef V2
+               /* version 2: the state echoes f2's answer to the requester's open request, and who holds its grant */
+               if
+               :: sess_rid[i] > 0 -> seen_answer[i] = answered[i * MAX_REQUESTS + sess_rid[i] - 1];
+                                     seen_reason[i] = answer_reason[i * MAX_REQUESTS + sess_rid[i] - 1]
+               :: else -> seen_answer[i] = A_NONE
+               fi;
+               seen_holder[i] = granted
+#else
+               skip
+#endif
             :: stream_losses < MAX_STREAM_LOSS -> stream_losses++; fresh[i] = false
             fi;
             i++
@@ -426,6 +447,7 @@ inline start_move(why) {
   CHECK(P6_no_entry_after_refusal, sess_rid[me] == 0 ||
         (answered[me * MAX_REQUESTS + sess_rid[me] - 1] != A_REJECT &&
          answered[me * MAX_REQUESTS + sess_rid[me] - 1] != A_SILENT_REJECT));
+  CHECK(Nobody_ever_enters, false);
   stage[me] = S_ACT; lat[me] = 0; following[me] = false;
   send(M_STATUS, me, F2, sess_rid[me], P_STARTED, R_NONE, false, NOBODY)
 }
@@ -514,6 +536,14 @@ end_m:
                    :: loser -> sess_end[me] = E_CANCELLED   /* FCFS: end_negotiation() cancels (status sent above) */
                    :: else
                    fi;
+#ifdef V2
+                   if   /* version 2: the response lost, the answer is read from the echo in f2's state */
+                   :: sess_end[me] == E_OPEN && got[me] == 0 && fresh[me] && seen_answer[me] != A_NONE ->
+                        got[me] = ((seen_answer[me] == A_CONSENT || seen_answer[me] == A_SILENT_CONSENT) -> 1 : 2);
+                        got_reason[me] = seen_reason[me]; got_holder[me] = seen_holder[me]
+                   :: else
+                   fi;
+#endif
                    if
                    :: sess_end[me] == E_OPEN && got[me] != 0 ->
                         sess_end[me] = (got[me] == 1 -> E_CONSENTED : E_REJECTED)
@@ -529,6 +559,7 @@ end_m:
                    :: else
                    fi;
 #endif
+#ifndef V2
                    if   /* RequesterSession::on_observation: implicit answers from f2's motion */
                    :: sess_end[me] == E_OPEN && now < deadline[me] && fresh[me] && seen_accel[me] == ACCEL ->
                         sess_end[me] = E_REJECTED
@@ -536,9 +567,12 @@ end_m:
                         sess_end[me] = E_CONSENTED
                    :: else
                    fi;
+#endif
                    if   /* RequesterSession::on_deadline */
                    :: sess_end[me] == E_OPEN && now >= deadline[me] ->
-#ifdef BROKEN_ACQUIESCE
+#if defined(V2)
+                        sess_end[me] = E_UNSAFE   /* version 2: no answer seen in words or in f2's state: no entry */
+#elif defined(BROKEN_ACQUIESCE)
                         sess_end[me] = (seen_accel[me] != ACCEL -> E_ACQUIESCED : E_UNSAFE)
 #else
                         sess_end[me] = (fresh[me] && seen_accel[me] != ACCEL -> E_ACQUIESCED : E_UNSAFE)
