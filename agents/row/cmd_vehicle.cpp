@@ -30,8 +30,8 @@ struct VehicleOptions {
   double segment_length_m = 0.0;
 };
 
-/// The steady clock the runner's wait bounds count on (its epoch: this process's start of that clock).
-fleet::RunClock steady_clock() {
+/// The steady clock the runner's wait bounds count on (its epoch does not matter: the bounds use differences only).
+fleet::RunClock wait_clock() {
   using namespace std::chrono;
   return fleet::RunClock{
       [] { return duration_cast<Time>(steady_clock::now().time_since_epoch()); },
@@ -108,7 +108,7 @@ int run_vehicle(const VehicleOptions& options, const scenario::Plan& plan, std::
       return false;
     }
     t = std::move(std::get<std::unique_ptr<transport::Transport>>(opened));
-    runner = std::make_unique<fleet::LockstepVehicle>(plan, index, *t, steady_clock(), runner_options);
+    runner = std::make_unique<fleet::LockstepVehicle>(plan, index, *t, wait_clock(), runner_options);
     return true;
   };
   if (!open()) return exit_code;
