@@ -81,20 +81,29 @@ constexpr EnumLimit limit_of(StatusReason) noexcept {
   return {static_cast<std::uint32_t>(last_status_reason), "status reason"};
 }
 
-bool in(std::string& member, const std::string& o, const char*, std::string&) {
+/// The short topic name of T's records ("merge_request"), for errors.
+template <typename T>
+const char* short_topic() noexcept {
+  return topic_name(topic_of(Message{std::in_place_type<T>})) + 4;  // past "row_"
+}
+
+/// The name of the record being read, asked for only when a field is refused.
+using TopicName = const char* (*)() noexcept;
+
+bool in(std::string& member, const std::string& o, TopicName, std::string&) {
   member = o;
   return true;
 }
 template <typename T, typename O, std::enable_if_t<!std::is_same_v<T, std::string>, int> = 0>
-bool in(T& member, O o, const char* topic, std::string& why) {
+bool in(T& member, O o, TopicName topic, std::string& why) {
   if constexpr (std::is_enum_v<T>) {
     if (o > limit_of(T{}).last) {
-      why = std::string(topic) + ": unknown " + limit_of(T{}).label + " " + std::to_string(o);
+      why = std::string(topic()) + ": unknown " + limit_of(T{}).label + " " + std::to_string(o);
       return false;
     }
   } else if constexpr (std::is_same_v<T, std::uint16_t>) {
     if (o > 0xFFFFu) {
-      why = std::string(topic) + ": version " + std::to_string(o) + " does not fit 16 bits";
+      why = std::string(topic()) + ": version " + std::to_string(o) + " does not fit 16 bits";
       return false;
     }
   }
@@ -102,14 +111,8 @@ bool in(T& member, O o, const char* topic, std::string& why) {
   return true;
 }
 
-/// The short topic name of T's records ("merge_request"), for errors.
-template <typename T>
-const char* short_topic() noexcept {
-  return topic_name(topic_of(Message{std::in_place_type<T>})) + 4;  // past "row_"
-}
-
 #define ROW_FROM_TRACE(member, wire, trace) \
-  if (!in(v.member, o.trace(), short_topic<std::decay_t<decltype(v)>>(), why)) return why;
+  if (!in(v.member, o.trace(), &short_topic<std::decay_t<decltype(v)>>, why)) return why;
 #define ROW_DEFINE_GET(T)                                  \
   std::variant<Message, std::string> get(const pb::T& o) { \
     T v;                                                   \

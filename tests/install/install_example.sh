@@ -11,7 +11,9 @@ DESTDIR=$work/stage "$cmake" --install "$build" --prefix /usr >"$work/install.lo
   { cat "$work/configure.log"; exit 1; }
 "$cmake" --build "$work/own_loop" >"$work/build.log" 2>&1 || { tail -30 "$work/build.log"; exit 1; }
 # The example links only what it asked for: no Protobuf, no CLI.
-if grep -q protobuf "$work/own_loop/CMakeFiles/own_loop.dir/link.txt"; then
+link="$work/own_loop/CMakeFiles/own_loop.dir/link.txt"
+[ -f "$link" ] || { echo "no $link: cannot tell what own_loop links"; exit 1; }
+if grep -q protobuf "$link"; then
   echo "own_loop links Protobuf, which the core and transport components do not need"; exit 1
 fi
 timeout -k 5 60 "$work/own_loop/own_loop" inproc
