@@ -18,7 +18,8 @@
 // publishes in the partition of that identity (--partition overrides it; --partitioned turns partitions on without
 // security). Every role but the pinger ends with one line "RESULT key=value ..." on stdout, and the process exits 0;
 // 2 means the transport could not be opened (its message on stderr), 3 that --limit ran out before the --until
-// conditions held, 4 a malformed --until.
+// conditions held, 4 a malformed --until. A secure Fast DDS listener that heard nothing for 15 s starts over with a
+// new participant (RESULT's rejoins), as a secure Fast DDS vehicle does (docs/security.md, "Known issue").
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -57,6 +58,7 @@ struct Counts {
   int accepted = 0;
   int requests_to_marker = 0;
   std::map<std::string, int> handling;  // requester: ResponseHandling -> count
+  int rejoins = 0;                      // new participants after hearing nothing (secure Fast DDS listener)
 };
 
 /// The key=value pairs of the RESULT line, in the order printed.
@@ -65,7 +67,8 @@ std::vector<std::pair<std::string, long long>> result_values(const Counts& c, co
       {"accepted", c.accepted},
       {"refused", static_cast<long long>(stats.refused_total())},
       {"wrong_partition", static_cast<long long>(stats.refused[static_cast<std::size_t>(Refusal::wrong_partition)])},
-      {"to_marker", c.requests_to_marker}};
+      {"to_marker", c.requests_to_marker},
+      {"rejoins", c.rejoins}};
   for (const auto& [sender, n] : c.accepted_from) values.emplace_back("from_" + sender, n);
   for (const auto& [h, n] : c.handling) values.emplace_back("handling_" + h, n);
   return values;
@@ -226,13 +229,17 @@ int main(int argc, char** argv) {
   }
   config.partition = arg(argc, argv, "--partition", config.partition.c_str());
 
-  auto opened = transport::Transport::open(vendor, config);
-  if (auto* e = std::get_if<transport::Error>(&opened)) {
-    std::fprintf(stderr, "security_probe: %s\n", e->message.c_str());
-    return 2;
-  }
-  auto& t = *std::get<std::unique_ptr<transport::Transport>>(opened);
-  if (role == "pinger") return ping(t, id, peer, count, limit_s);
+  auto open = [&]() -> std::unique_ptr<transport::Transport> {
+    auto opened = transport::Transport::open(vendor, config);
+    if (auto* e = std::get_if<transport::Error>(&opened)) {
+      std::fprintf(stderr, "security_probe: %s\n", e->message.c_str());
+      return nullptr;
+    }
+    return std::move(std::get<std::unique_ptr<transport::Transport>>(opened));
+  };
+  std::unique_ptr<transport::Transport> transport = open();
+  if (!transport) return 2;
+  if (role == "pinger") return ping(*transport, id, peer, count, limit_s);
   std::printf("ready\n");
   std::fflush(stdout);
 
@@ -250,9 +257,25 @@ int main(int argc, char** argv) {
   const auto period = duration_cast<nanoseconds>(duration<double>(1.0 / rate));
   auto last_ask = start - seconds{10};
   std::vector<transport::Incoming> in;
+  // A secure Fast DDS participant whose handshake never completes hears nothing for ever (docs/security.md, "Known
+  // issue"); a listener that heard nothing starts over with a new participant after fleet's restart period, as a
+  // secure Fast DDS vehicle does before its run starts. The RESULT line counts it (rejoins).
+  const bool may_rejoin = !secure.empty() && vendor == "fastdds" && role == "listener";
+  constexpr auto rejoin_after = seconds{15};
+  auto opened_at = start;
+  int rejoins = 0;
   bool reached = false;  // every count of --until
   bool ended = false;    // every --until condition, before --limit
   while (!ended && duration<double>(Clock::now() - start).count() < limit_s) {
+    if (may_rejoin && counts.accepted == 0 && Clock::now() - opened_at >= rejoin_after) {
+      std::fprintf(stderr, "security_probe: %s heard nothing in %lld s: starting over with a new participant\n",
+                   id.c_str(), static_cast<long long>(rejoin_after.count()));
+      transport.reset();
+      if (!(transport = open())) return 2;
+      opened_at = Clock::now();
+      ++rejoins;
+    }
+    auto& t = *transport;
     self.stamp = now();
     ++self.seq;
     // publish() validates as a receiver would; the sender names are the caller's business (that is the test).
@@ -317,6 +340,7 @@ int main(int argc, char** argv) {
     }
     ended = reached && (until.file.empty() || std::filesystem::exists(until.file));
   }
-  print_result(counts, t.stats());
+  counts.rejoins = rejoins;
+  print_result(counts, transport->stats());
   return until.any() && !ended ? 3 : 0;
 }
