@@ -150,8 +150,8 @@ Verdict refuses_bad_fields(Counterpart& kit) {
     std::string what;
   };
   std::vector<Bad> bad;
-  bad.push_back({request_from_ego(kit, 1, kit.peer()), "version 2"});
-  bad.back().request.version = 2;
+  bad.push_back({request_from_ego(kit, 1, kit.peer()), "version 1"});
+  bad.back().request.version = 1;
   bad.push_back({request_from_ego(kit, 2, kit.peer()), "target_lane 9"});
   bad.back().request.target_lane = 9;
   bad.push_back({request_from_ego(kit, 3, kit.peer()), "gap_m NaN"});

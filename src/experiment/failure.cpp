@@ -113,8 +113,10 @@ LossResults run_loss(const sim::MergeTrialSetup& base, const std::vector<LossPoi
   r.outcomes =
       run_trials<LossOutcome>(points.size(), trials, options, [&](std::size_t point, std::size_t, std::uint64_t seed) {
         const auto t = sim::run_merge_trial(setups[point], seed);
-        return LossOutcome{outcome_of(t), t.stats.requests_sent, t.stats.acquiesced,
-                           static_cast<std::uint32_t>(t.violations.size())};
+        return LossOutcome{outcome_of(t),           t.stats.requests_sent,
+                           t.stats.acquiesced,      static_cast<std::uint32_t>(t.violations.size()),
+                           t.stats.requests_resent, t.stats.echo_answers,
+                           t.stats.unanswered};
       });
   return r;
 }
@@ -130,6 +132,9 @@ std::vector<LossRow> loss_rows(const LossResults& results) {
       row.requests += it->requests;
       row.acquiesced += it->acquiesced;
       row.violations += it->violations;
+      row.resent += it->resent;
+      row.echo_answers += it->echo_answers;
+      row.unanswered += it->unanswered;
     }
     const TimeSummary t = summarize_time(of);
     row.strategy = results.points[i].arm.strategy == StrategyKind::rss ? "rss" : "new";

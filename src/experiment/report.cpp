@@ -463,32 +463,36 @@ std::string to_csv(const std::vector<LossRow>& rows) {
   os << loss_header << '\n';
   for (const auto& r : rows) {
     os << r.strategy << ',' << fmt(-1, r.loss) << ',' << r.trials << ',' << fmt(4, r.completed_share) << ','
-       << r.collisions << ',' << fmt(3, r.mean_time_s) << '\n';
+       << r.collisions << ',' << fmt(3, r.mean_time_s) << ',' << r.requests << ',' << r.acquiesced << ','
+       << r.violations << ',' << r.resent << ',' << r.echo_answers << ',' << r.unanswered << '\n';
   }
   return os.str();
 }
 
 std::variant<std::vector<LossRow>, std::string> parse_loss_csv(const std::string& text) {
-  return parse_csv<LossRow>(text, loss_header, 6, [](const std::vector<std::string>& f, LossRow& r) {
-    double trials = 0.0, collisions = 0.0;
-    const bool ok = to_number(f[1], r.loss) && to_number(f[2], trials) && to_number(f[3], r.completed_share) &&
-                    to_number(f[4], collisions) && to_number(f[5], r.mean_time_s) && trials >= 0.0 && collisions >= 0.0;
-    r.trials = static_cast<std::size_t>(trials);
-    r.collisions = static_cast<std::size_t>(collisions);
+  return parse_csv<LossRow>(text, loss_header, 12, [](const std::vector<std::string>& f, LossRow& r) {
+    double n[8] = {};  // trials, collisions, then the six counts
+    const int at[8] = {2, 4, 6, 7, 8, 9, 10, 11};
+    bool ok = to_number(f[1], r.loss) && to_number(f[3], r.completed_share) && to_number(f[5], r.mean_time_s);
+    for (int i = 0; i < 8; ++i) ok = ok && to_number(f[at[i]], n[i]) && n[i] >= 0.0;
+    std::size_t* counts[8] = {&r.trials,     &r.collisions, &r.requests,     &r.acquiesced,
+                              &r.violations, &r.resent,     &r.echo_answers, &r.unanswered};
+    for (int i = 0; i < 8; ++i) *counts[i] = static_cast<std::size_t>(n[i]);
     return ok;
   });
 }
 
 std::string loss_text(const std::vector<LossRow>& rows) {
   std::ostringstream os;
-  char line[200];
-  std::snprintf(line, sizeof line, "%-8s %6s %7s %11s %10s %12s %9s %11s %11s\n", "strategy", "loss", "trials",
-                "completed %", "collisions", "mean time s", "requests", "acquiesced", "violations");
+  char line[240];
+  std::snprintf(line, sizeof line, "%-8s %6s %7s %11s %10s %12s %9s %11s %11s %7s %7s %11s\n", "strategy", "loss",
+                "trials", "completed %", "collisions", "mean time s", "requests", "acquiesced", "violations", "resent",
+                "echoed", "unanswered");
   os << line;
   for (const auto& r : rows) {
-    std::snprintf(line, sizeof line, "%-8s %5.0f%% %7zu %11.2f %10zu %12.1f %9zu %11zu %11zu\n", r.strategy.c_str(),
-                  100.0 * r.loss, r.trials, 100.0 * r.completed_share, r.collisions, r.mean_time_s, r.requests,
-                  r.acquiesced, r.violations);
+    std::snprintf(line, sizeof line, "%-8s %5.0f%% %7zu %11.2f %10zu %12.1f %9zu %11zu %11zu %7zu %7zu %11zu\n",
+                  r.strategy.c_str(), 100.0 * r.loss, r.trials, 100.0 * r.completed_share, r.collisions, r.mean_time_s,
+                  r.requests, r.acquiesced, r.violations, r.resent, r.echo_answers, r.unanswered);
     os << line;
   }
   return os.str();

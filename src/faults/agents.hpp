@@ -67,6 +67,7 @@ class Silent final : public FaultAgent {
  public:
   bool shows_silent_answers() const noexcept override { return false; }
   void filter(Time now, const VehicleState& self, std::vector<Message>& outbox) override;
+  void stance(Time now, VehicleState& state) override;  // says it negotiates, echoes nothing
 };
 
 class LateAnswers final : public FaultAgent {
@@ -75,6 +76,7 @@ class LateAnswers final : public FaultAgent {
   void hear(Time now, const VehicleState& self, const Perception& perceived,
             const std::vector<Message>& inbox) override;
   void filter(Time now, const VehicleState& self, std::vector<Message>& outbox) override;
+  void stance(Time now, VehicleState& state) override;  // echoes nothing: its answers come only late, in words
 
  private:
   Duration delay_;

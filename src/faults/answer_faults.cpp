@@ -21,7 +21,20 @@ std::vector<T> take_all(std::vector<Message>& outbox) {
   return out;
 }
 
+// A stance that claims to negotiate and shows nothing: no grant, no echo.
+void show_nothing(VehicleState& s) {
+  s.grant_to.clear();
+  s.grant_request = 0;
+  s.echo_to.clear();
+  s.echo_request = 0;
+  s.echo_answer = EchoAnswer::none;
+  s.echo_reason = RejectReason::none;
+}
+
 }  // namespace
+
+void Silent::stance(Time, VehicleState& state) { show_nothing(state); }
+void LateAnswers::stance(Time, VehicleState& state) { show_nothing(state); }
 
 void Silent::filter(Time, const VehicleState&, std::vector<Message>& outbox) { take_all<MergeResponse>(outbox); }
 

@@ -53,10 +53,22 @@ void VehicleHost::file(const Message& m) {
   }
 }
 
+// A step's messages are a set on the receiving side (docs/protocol.md 1.6): a second identical message of one step
+// would be written, counted by the lockstep clock, and then filed as one. Only the first of identical ones is sent.
+void VehicleHost::drop_repeats(std::vector<Message>& sent) {
+  std::vector<Message> kept;
+  kept.reserve(sent.size());
+  for (auto& m : sent) {
+    if (std::find(kept.begin(), kept.end(), m) == kept.end()) kept.push_back(std::move(m));
+  }
+  sent.swap(kept);
+}
+
 const HostStep& VehicleHost::step(Time now, Duration dt, const Perception& shared) {
   out_.sent.clear();
   out_.raw.clear();
   vehicle_->step(now, dt, shared, inbox_, out_.sent);
+  drop_repeats(out_.sent);
   inbox_.clear();
   out_.alive = vehicle_->liveness() == Liveness::alive;
   if (out_.alive) {

@@ -58,6 +58,16 @@ const char* to_string(RejectReason r) noexcept {
   return "unknown";
 }
 
+const char* to_string(EchoAnswer a) noexcept {
+  switch (a) {
+    case EchoAnswer::none: return "none";
+    case EchoAnswer::heard: return "heard";
+    case EchoAnswer::consent: return "consent";
+    case EchoAnswer::reject: return "reject";
+  }
+  return "unknown";
+}
+
 const char* to_string(MergePhase p) noexcept {
   switch (p) {
     case MergePhase::started: return "started";
@@ -86,6 +96,7 @@ const char* to_string(StatusReason r) noexcept {
     case StatusReason::yielded: return "yielded";
     case StatusReason::contended: return "contended";
     case StatusReason::gap_lost: return "gap_lost";
+    case StatusReason::unanswered: return "unanswered";
   }
   return "unknown";
 }

@@ -1,5 +1,7 @@
 #include "row/protocol/responder.hpp"
 
+#include <algorithm>
+
 #include "row/model/areas.hpp"
 
 namespace row {
@@ -12,6 +14,16 @@ const char* to_string(Answer a) noexcept {
     case Answer::silent_reject: return "silent_reject";
   }
   return "unknown";
+}
+
+EchoAnswer echo_of(Answer a) noexcept {
+  switch (a) {
+    case Answer::consent: return EchoAnswer::consent;
+    case Answer::reject: return EchoAnswer::reject;
+    case Answer::silent_consent:
+    case Answer::silent_reject: return EchoAnswer::heard;
+  }
+  return EchoAnswer::heard;
 }
 
 RejectReason ResponderPolicy::reject_reason(const MergeRequest&, const ResponderContext& c) const {
@@ -55,6 +67,7 @@ std::optional<MergeResponse> ResponderEndpoint::on_request(const MergeRequest& r
   if (auto it = answered_.find(key); it != answered_.end()) {
     ++stats_.duplicates;
     last_answer_ = it->second.first;
+    echo_until(key, now + context.params.feedback_window);
     return it->second.second;
   }
   Answer answer;
@@ -67,7 +80,10 @@ std::optional<MergeResponse> ResponderEndpoint::on_request(const MergeRequest& r
     answer = policy_->answer(request, context, rng);
     if (answer == Answer::reject) reason = policy_->reject_reason(request, context);
   }
-  if (answer == Answer::consent || answer == Answer::silent_consent) granted_to_ = request.from;
+  if (answer == Answer::consent || answer == Answer::silent_consent) {
+    granted_to_ = request.from;
+    granted_request_ = request.request_id;
+  }
   ++stats_.answered;
   last_answer_ = answer;
 
@@ -83,7 +99,32 @@ std::optional<MergeResponse> ResponderEndpoint::on_request(const MergeRequest& r
     response = r;
   }
   answered_.emplace(key, std::make_pair(answer, response));
+  echo_until(key, now + context.params.feedback_window);
   return response;
+}
+
+void ResponderEndpoint::echo_until(const std::pair<VehicleId, RequestId>& key, Time until) {
+  for (auto& [k, end] : echoing_) {
+    if (k == key) {
+      end = until;
+      return;
+    }
+  }
+  echoing_.emplace_back(key, until);
+}
+
+std::optional<AnswerEcho> ResponderEndpoint::echo(Time now, std::uint64_t turn) {
+  echoing_.erase(std::remove_if(echoing_.begin(), echoing_.end(), [now](const auto& e) { return e.second <= now; }),
+                 echoing_.end());
+  if (echoing_.empty()) return std::nullopt;
+  const auto& key = echoing_[turn % echoing_.size()].first;
+  const auto& [answer, response] = answered_.at(key);
+  AnswerEcho e;
+  e.to = key.first;
+  e.request = key.second;
+  e.answer = echo_of(answer);
+  if (response && response->decision == Decision::reject) e.reason = response->reason;
+  return e;
 }
 
 void ResponderEndpoint::on_status(const MergeStatus& status) {
@@ -91,7 +132,10 @@ void ResponderEndpoint::on_status(const MergeStatus& status) {
 }
 
 void ResponderEndpoint::release(const VehicleId& vehicle) {
-  if (granted_to_ && *granted_to_ == vehicle) granted_to_.reset();
+  if (granted_to_ && *granted_to_ == vehicle) {
+    granted_to_.reset();
+    granted_request_ = 0;
+  }
 }
 
 }  // namespace row

@@ -41,12 +41,30 @@ Check first(std::initializer_list<Check> checks) {
   return {};
 }
 
+// A stance names ids only beside what they are for: a grant beside its request, an echo beside its request and its
+// answer; a vehicle that does not negotiate shows none; nobody grants to or echoes itself.
+Check check_stance(const VehicleState& m, const ValidationLimits& l) {
+  const bool answer_known = static_cast<std::uint8_t>(m.echo_answer) <= static_cast<std::uint8_t>(last_echo_answer);
+  const bool reason_known =
+      static_cast<std::uint8_t>(m.echo_reason) <= static_cast<std::uint8_t>(RejectReason::bad_request);
+  if (!answer_known || !reason_known) return Refusal::unknown_enum;
+  if (!m.grant_to.empty() && !valid_vehicle_id(m.grant_to, l.max_id_length)) return Refusal::bad_id;
+  if (!m.echo_to.empty() && !valid_vehicle_id(m.echo_to, l.max_id_length)) return Refusal::bad_id;
+  if (m.grant_to == m.id || m.echo_to == m.id) return Refusal::self_addressed;
+  const bool grant_whole = m.grant_to.empty() == (m.grant_request == 0);
+  const bool echo_whole =
+      m.echo_to.empty() ? m.echo_request == 0 && m.echo_answer == EchoAnswer::none : m.echo_answer != EchoAnswer::none;
+  const bool reason_fits = m.echo_answer == EchoAnswer::reject || m.echo_reason == RejectReason::none;
+  const bool silent = m.negotiates || (m.grant_to.empty() && m.echo_to.empty());
+  return grant_whole && echo_whole && reason_fits && silent ? Check{} : Refusal::bad_stance;
+}
+
 Check check(const VehicleState& m, Time now, const ValidationLimits& l) {
   return first({check_id(m.id, l), check_number(m.position_m, -l.max_abs_position_m, l.max_abs_position_m),
                 check_number(m.speed_mps, 0.0, l.max_speed_mps),
                 check_number(m.accel_mps2, -l.max_abs_accel_mps2, l.max_abs_accel_mps2),
                 check_number(m.lateral_progress, 0.0, 1.0), check_lane(m.lane, l), check_lane(m.target_lane, l),
-                check_stamp(m.stamp, now, l)});
+                check_stamp(m.stamp, now, l), check_stance(m, l)});
 }
 
 // An intent's `since` may lie long in the past (the signal stays on), never in the future.
@@ -96,6 +114,7 @@ const char* to_string(Refusal r) noexcept {
     case Refusal::stamp_too_old: return "stamp_too_old";
     case Refusal::self_addressed: return "self_addressed";
     case Refusal::wrong_partition: return "wrong_partition";
+    case Refusal::bad_stance: return "bad_stance";
   }
   return "unknown";
 }

@@ -89,8 +89,14 @@ std::optional<std::string> first(std::initializer_list<std::optional<std::string
   return std::nullopt;
 }
 
+// A stance's id: empty (nobody) or an id.
+std::optional<std::string> stance_id_problem(const char* what, const std::string& id) {
+  return id.empty() ? std::nullopt : id_problem(what, id);
+}
+
 std::optional<std::string> problem_of(const VehicleState& v) {
-  return first({id_problem("vehicle_state", v.id), time_problem("vehicle_state stamp", v.stamp),
+  return first({id_problem("vehicle_state", v.id), stance_id_problem("vehicle_state grant_to", v.grant_to),
+                stance_id_problem("vehicle_state echo_to", v.echo_to), time_problem("vehicle_state stamp", v.stamp),
                 range_problem("vehicle_state position_m", v.position_m, -physical.max_abs_position_m,
                               physical.max_abs_position_m),
                 lane_problem("vehicle_state lane", v.lane), lane_problem("vehicle_state target_lane", v.target_lane),

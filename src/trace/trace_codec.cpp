@@ -76,6 +76,9 @@ constexpr EnumLimit limit_of(Decision) noexcept { return {static_cast<std::uint3
 constexpr EnumLimit limit_of(RejectReason) noexcept {
   return {static_cast<std::uint32_t>(RejectReason::bad_request), "reject reason"};
 }
+constexpr EnumLimit limit_of(EchoAnswer) noexcept {
+  return {static_cast<std::uint32_t>(last_echo_answer), "echo answer"};
+}
 constexpr EnumLimit limit_of(MergePhase) noexcept { return {static_cast<std::uint32_t>(last_merge_phase), "phase"}; }
 constexpr EnumLimit limit_of(StatusReason) noexcept {
   return {static_cast<std::uint32_t>(last_status_reason), "status reason"};

@@ -7,6 +7,7 @@ void FaultAgent::hear(Time, const VehicleState&, const Perception&, const std::v
 double FaultAgent::acceleration(Time, const VehicleState&, double chosen) { return chosen; }
 std::optional<LaneIndex> FaultAgent::lane_change(Time, const VehicleState&) { return std::nullopt; }
 void FaultAgent::filter(Time, const VehicleState&, std::vector<Message>&) {}
+void FaultAgent::stance(Time, VehicleState&) {}
 std::vector<Message> FaultAgent::raw_extras(Time, const VehicleState&) { return {}; }
 
 const char* to_string(FaultKind k) noexcept {

@@ -59,9 +59,13 @@ class NewStrategy final : public MergingBase {
     const auto it = in.perceived->find(f2_id);
     ResponderObservation seen;
     if (it != in.perceived->end()) {
+      const VehicleState& f2 = it->second.state;
       seen.stream_fresh = stream_fresh(it->second, in.now, p);
-      seen.accelerating = it->second.state.accel_mps2 > p.accel_tolerance_mps2;
-      seen.decelerating = it->second.state.accel_mps2 < -p.accel_tolerance_mps2;
+      seen.accelerating = f2.accel_mps2 > p.accel_tolerance_mps2;
+      seen.decelerating = f2.accel_mps2 < -p.accel_tolerance_mps2;
+      seen.negotiates = f2.negotiates;
+      seen.granted_to_other = !f2.grant_to.empty() && f2.grant_to != setup_.self;
+      if (seen.stream_fresh) s.on_echo(f2, in.now);
     }
     // f2 is no longer the follower of our gap, or the gap no longer meets Eq 3 rows 1-3: cancel.
     const bool same_f2 = n.f2 && n.f2->state.id == f2_id;
@@ -75,7 +79,14 @@ class NewStrategy final : public MergingBase {
     if (!s.ended() && !seen.stream_fresh) s.abort(in.now);
     if (!s.ended()) s.on_observation(seen, in.now);
     if (auto deadline = s.next_deadline(); deadline && in.now >= *deadline) s.on_deadline(in.now, seen);
-    if (!s.ended()) return;
+    if (!s.ended()) {
+      if (auto again = s.resend(in.now)) {
+        ++stats_.requests_resent;
+        out.send.emplace_back(*again);
+      }
+      return;
+    }
+    if (s.answered_by_echo()) ++stats_.echo_answers;
 
     switch (*s.end()) {
       case SessionEnd::consented:
@@ -100,7 +111,7 @@ class NewStrategy final : public MergingBase {
         // The negotiable area becomes forbidden until the next gap -- unless f2 only said it is busy (granted to
         // another vehicle for now): then it may be asked again. (Found by the spin model: refusing a busy f2
         // for good shuts the FCFS winner out; docs/protocol.md.)
-        const bool busy = s.response() && s.response()->reason == RejectReason::busy;
+        const bool busy = s.reject_reason() == RejectReason::busy;
         if (!busy) refused_.insert(f2_id);
         decline(in, StatusReason::rejected, out);
         break;
@@ -109,6 +120,12 @@ class NewStrategy final : public MergingBase {
         ++stats_.unsafe_silence;
         refused_.insert(f2_id);
         decline(in, seen.stream_fresh ? StatusReason::f2_accelerated : StatusReason::peer_lost, out);
+        break;
+      case SessionEnd::unanswered:
+        // f2 may simply not have heard us (every send, or every echo, lost): it is not refused, and may be asked
+        // again from the next step on.
+        ++stats_.unanswered;
+        decline(in, StatusReason::unanswered, out);
         break;
       case SessionEnd::cancelled:
         ++stats_.cancelled;

@@ -177,11 +177,21 @@ bool stream_fresh(const Perceived& v, Time now, const Params& p) noexcept {
 std::optional<Perception> dead_reckoned(const Perception& perceived, Time now, const Params& p) {
   std::optional<Perception> out;
   for (const auto& [id, v] : perceived) {
-    if (stream_fresh(v, now, p) || now <= v.state.stamp) continue;
+    if (now <= v.state.stamp) continue;
     if (!out) out = perceived;
     VehicleState& s = (*out)[id].state;
-    s.position_m += s.speed_mps * to_seconds(now - s.stamp);
-    s.accel_mps2 = 0.0;
+    const double age_s = to_seconds(now - s.stamp);
+    if (!stream_fresh(v, now, p)) {
+      s.position_m += s.speed_mps * age_s;  // not heard for long: its last speed, no acceleration
+      s.accel_mps2 = 0.0;
+      continue;
+    }
+    // Heard lately (a sample or two lost, or real time's one-step delay): its last speed and acceleration, until
+    // it would stop.
+    const double a = s.accel_mps2;
+    const double t = a < 0.0 ? std::min(age_s, s.speed_mps / -a) : age_s;
+    s.position_m += s.speed_mps * t + 0.5 * a * t * t;
+    s.speed_mps = std::clamp(s.speed_mps + a * t, 0.0, p.v_max_mps);
   }
   return out;
 }

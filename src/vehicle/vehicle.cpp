@@ -61,8 +61,11 @@ double Vehicle::driving_acceleration(Time now, const Perception& perceived) {
   }
   // Keep out of the forbidden area of the vehicle ahead in this lane (a merging vehicle counts from the moment its
   // lateral move starts, A4), and of the vehicle this one granted its negotiable area to.
-  const Neighbours n = find_neighbours(state_, state_.lane, state_.lane, perceived, p.search_horizon_m);
-  return grant_limit(perceived, std::min(a, follow_limit(state_, n.l1, p)));
+  // Where the others are by now, not where their newest states put them (samples lost or late).
+  const auto reckoned = dead_reckoned(perceived, now, p);
+  const Perception& seen = reckoned ? *reckoned : perceived;
+  const Neighbours n = find_neighbours(state_, state_.lane, state_.lane, seen, p.search_horizon_m);
+  return grant_limit(seen, std::min(a, follow_limit(state_, n.l1, p)));
 }
 
 double Vehicle::grant_limit(const Perception& perceived, double a) const {
@@ -97,6 +100,18 @@ void Vehicle::answer_requests(Time now, const Perception& perceived, const std::
       shown_until_ = now + params_.feedback_window;
     }
   }
+}
+
+void Vehicle::show_stance(Time now) {
+  state_.negotiates = true;
+  state_.grant_to = responder_->granted_to().value_or(VehicleId{});
+  state_.grant_request = responder_->granted_request();
+  const auto echo = responder_->echo(now, state_.seq);
+  state_.echo_to = echo ? echo->to : VehicleId{};
+  state_.echo_request = echo ? echo->request : 0;
+  state_.echo_answer = echo ? echo->answer : EchoAnswer::none;
+  state_.echo_reason = echo ? echo->reason : RejectReason::none;
+  if (fault_) fault_->stance(now, state_);
 }
 
 double Vehicle::merging_acceleration(Time now, Duration dt, const Perception& perceived,
@@ -157,6 +172,7 @@ void Vehicle::step(Time now, Duration dt, const Perception& perceived, const std
     fault_->filter(now, state_, sent);
     raw_extras_ = fault_->raw_extras(now, state_);
   }
+  show_stance(now);
   for (auto& m : sent) outbox.push_back(std::move(m));
 
   a = clamp_acceleration(a, params_);

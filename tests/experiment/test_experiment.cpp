@@ -237,11 +237,17 @@ TEST(Loss, SetupDropsEveryTopicAndLossZeroIsFig9) {
   const sim::MergeTrialSetup s = loss_setup({}, p);
   for (const auto& t : s.channel_faults.topics) EXPECT_EQ(t.drop, 0.2);
   EXPECT_EQ(s.consent_probability, 0.5);
-  const std::vector<LossRow> rows{{"rss", 0.05, 10, 0.7, 1, 123.4}};
+  const std::vector<LossRow> rows{{"rss", 0.05, 10, 0.7, 1, 123.4, 12, 3, 2, 5, 4, 1}};
   const auto parsed = std::get<std::vector<LossRow>>(parse_loss_csv(to_csv(rows)));
   ASSERT_EQ(parsed.size(), 1U);
   EXPECT_NEAR(parsed[0].loss, 0.05, kTol);
   EXPECT_EQ(parsed[0].collisions, 1U);
+  EXPECT_EQ(parsed[0].requests, 12U);
+  EXPECT_EQ(parsed[0].acquiesced, 3U);
+  EXPECT_EQ(parsed[0].violations, 2U);
+  EXPECT_EQ(parsed[0].resent, 5U);
+  EXPECT_EQ(parsed[0].echo_answers, 4U);
+  EXPECT_EQ(parsed[0].unanswered, 1U);
   // Loss 0 runs exactly the Fig 9 trials of the arm at that flow.
   sim::MergeTrialSetup base;
   base.time_cap = std::chrono::seconds{60};
@@ -249,6 +255,23 @@ TEST(Loss, SetupDropsEveryTopicAndLossZeroIsFig9) {
   const auto lossy = run_loss(base, {{{StrategyKind::new_strategy, 0.5}, 1200, 0.0}}, 3, options);
   const auto fig9 = run_lane_change(base, {{{StrategyKind::new_strategy, 0.5}, 1200}}, 3, options);
   for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(lossy.outcomes[i].outcome.time_s, fig9.outcomes[i].time_s);
+}
+
+// Protocol version 2 (docs/protocol.md 2.2, 3.9): with half of every topic's samples lost, no answer is taken from
+// silence (no acquiescence: every f2 of the trial negotiates), lost answers are recovered from f2's echo, and the
+// referee sees no right-of-way violation. Version 1 acquiesced in about half of such trials' windows
+// (docs/experiments.md, "Transport loss").
+TEST(Loss, VersionTwoKeepsTheRightOfWayWithHalfTheSamplesLost) {
+  sim::MergeTrialSetup base;
+  RunnerOptions options{2, 5, nullptr, {}};
+  const auto r = run_loss(base, {{{StrategyKind::new_strategy, 0.5}, 1200, 0.5}}, 40, options);
+  const auto rows = loss_rows(r);
+  ASSERT_EQ(rows.size(), 1U);
+  EXPECT_GT(rows[0].requests, 40U);
+  EXPECT_GT(rows[0].echo_answers + rows[0].resent, 0U) << "the loss must have hit the negotiation";
+  EXPECT_EQ(rows[0].acquiesced, 0U);
+  EXPECT_EQ(rows[0].violations, 0U);
+  EXPECT_EQ(rows[0].collisions, 0U);
 }
 
 TEST(LaneChange, PointKeysAreDistinct) {

@@ -63,7 +63,8 @@ TEST(MessageFields, WireNamesAreTheIdlFieldsInOrder) {
                                                                   "target_lane", "sent_at_ns", "gap_m"}));
   EXPECT_EQ(wire_names(VehicleState{}),
             (std::vector<std::string>{"id", "seq", "stamp_ns", "position_m", "lane", "target_lane", "speed_mps",
-                                      "accel_mps2", "lateral_progress"}));
+                                      "accel_mps2", "lateral_progress", "negotiates", "grant_to", "grant_request",
+                                      "echo_to", "echo_request", "echo_answer", "echo_reason"}));
   EXPECT_EQ(wire_names(ClockTick{}), (std::vector<std::string>{"step", "time_ns", "expected_samples"}));
 }
 

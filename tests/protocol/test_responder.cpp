@@ -154,5 +154,63 @@ TEST(ResponderEndpoint, SameSeedSameAnswers) {
   EXPECT_EQ(run(), run());
 }
 
+// Version 2: what the state echoes (docs/protocol.md 3.9).
+
+TEST(ResponderEcho, EchoesAnAnswerForOneWindowFromItsHandling) {
+  Rng rng(1);
+  ResponderEndpoint f2("f2", std::make_unique<RationalResponder>());
+  EXPECT_FALSE(f2.echo(seconds{1}, 0));
+  f2.on_request(request(4, "a"), context(40.0), seconds{1}, rng);
+  const auto e = f2.echo(seconds{1}, 0);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->to, "a");
+  EXPECT_EQ(e->request, 4U);
+  EXPECT_EQ(e->answer, EchoAnswer::consent);
+  EXPECT_TRUE(f2.echo(seconds{4} - std::chrono::nanoseconds{1}, 0));
+  EXPECT_FALSE(f2.echo(seconds{4}, 0));
+}
+
+TEST(ResponderEcho, ADuplicateStartsTheEchoAgain) {
+  Rng rng(1);
+  ResponderEndpoint f2("f2", std::make_unique<RationalResponder>());
+  f2.on_request(request(4, "a"), context(40.0), seconds{1}, rng);
+  f2.on_request(request(4, "a"), context(40.0), seconds{3}, rng);
+  EXPECT_TRUE(f2.echo(seconds{5}, 0));
+  EXPECT_FALSE(f2.echo(seconds{6}, 0));
+}
+
+TEST(ResponderEcho, SeveralAnswersTakeTurnsInTheOrderDecided) {
+  Rng rng(1);
+  ResponderEndpoint f2("f2", std::make_unique<RationalResponder>());
+  f2.on_request(request(1, "a"), context(40.0), seconds{1}, rng);
+  f2.on_request(request(1, "b"), context(40.0), seconds{1}, rng);
+  const auto first = f2.echo(seconds{1}, 10);
+  const auto second = f2.echo(seconds{1}, 11);
+  ASSERT_TRUE(first && second);
+  EXPECT_EQ(first->to, "a");
+  EXPECT_EQ(first->answer, EchoAnswer::consent);
+  EXPECT_EQ(second->to, "b");
+  EXPECT_EQ(second->answer, EchoAnswer::reject);
+  EXPECT_EQ(second->reason, RejectReason::busy);
+}
+
+TEST(ResponderEcho, ASilentAnswerIsEchoedAsHeardAndItsConsentGrants) {
+  Rng rng(1);
+  ResponderEndpoint f2("f2", std::make_unique<HumanLikeResponder>(1.0));
+  EXPECT_FALSE(f2.on_request(request(3, "a"), context(40.0), seconds{1}, rng));
+  EXPECT_EQ(f2.echo(seconds{1}, 0)->answer, EchoAnswer::heard);
+  EXPECT_EQ(f2.granted_to(), VehicleId("a"));
+  EXPECT_EQ(f2.granted_request(), 3U);
+  f2.release("a");
+  EXPECT_EQ(f2.granted_request(), 0U);
+}
+
+TEST(ResponderEcho, ARequestToAnotherIsNotEchoed) {
+  Rng rng(1);
+  ResponderEndpoint f2("f2", std::make_unique<RationalResponder>());
+  f2.on_request(request(1, "a", "f3"), context(40.0), seconds{1}, rng);
+  EXPECT_FALSE(f2.echo(seconds{1}, 0));
+}
+
 }  // namespace
 }  // namespace row

@@ -51,6 +51,58 @@ TEST(Validate, NumbersMustBeFiniteAndPhysical) {
   EXPECT_EQ(validate(v, kNow, kLimits), Refusal::not_finite);
 }
 
+// Version 2's stance (docs/protocol.md 1.5): ids where they belong, each beside what it is for.
+VehicleState stance() {
+  auto v = good();
+  v.negotiates = true;
+  v.grant_to = "car1";
+  v.grant_request = 3;
+  v.echo_to = "car2";
+  v.echo_request = 9;
+  v.echo_answer = EchoAnswer::reject;
+  v.echo_reason = RejectReason::busy;
+  return v;
+}
+
+TEST(Validate, AWholeStancePasses) { EXPECT_FALSE(validate(stance(), kNow, kLimits)); }
+
+TEST(Validate, AStanceNamesValidIdsNotItself) {
+  auto v = stance();
+  v.echo_to = "a b";
+  EXPECT_EQ(validate(v, kNow, kLimits), Refusal::bad_id);
+  v = stance();
+  v.grant_to = v.id;
+  EXPECT_EQ(validate(v, kNow, kLimits), Refusal::self_addressed);
+}
+
+TEST(Validate, AStanceEnumOutsideItsValuesIsUnknown) {
+  auto v = stance();
+  v.echo_answer = static_cast<EchoAnswer>(4);
+  EXPECT_EQ(validate(v, kNow, kLimits), Refusal::unknown_enum);
+  v = stance();
+  v.echo_reason = static_cast<RejectReason>(5);
+  EXPECT_EQ(validate(v, kNow, kLimits), Refusal::unknown_enum);
+}
+
+TEST(Validate, AStanceThatContradictsItselfIsRefused) {
+  auto v = stance();
+  v.grant_request = 0;  // a holder without a request
+  EXPECT_EQ(validate(v, kNow, kLimits), Refusal::bad_stance);
+  v = stance();
+  v.echo_answer = EchoAnswer::none;  // an echo of nothing
+  v.echo_reason = RejectReason::none;
+  EXPECT_EQ(validate(v, kNow, kLimits), Refusal::bad_stance);
+  v = stance();
+  v.echo_answer = EchoAnswer::consent;  // a consent with a reason
+  EXPECT_EQ(validate(v, kNow, kLimits), Refusal::bad_stance);
+  v = stance();
+  v.negotiates = false;  // a stance from a vehicle that says it does not negotiate
+  EXPECT_EQ(validate(v, kNow, kLimits), Refusal::bad_stance);
+  v = good();
+  v.echo_request = 4;  // a request id without a requester
+  EXPECT_EQ(validate(v, kNow, kLimits), Refusal::bad_stance);
+}
+
 TEST(Validate, LanesMustBeKnown) {
   auto v = good();
   v.lane = kLimits.lane_count;
@@ -79,7 +131,9 @@ TEST(Validate, NegotiationMessages) {
   r.to = "b";
   r.sent_at = kNow;
   EXPECT_FALSE(validate(r, kNow, kLimits));
-  r.version = 2;
+  r.version = 1;  // version 1's negotiation messages are refused by name
+  EXPECT_EQ(validate(r, kNow, kLimits), Refusal::bad_version);
+  r.version = 3;
   EXPECT_EQ(validate(r, kNow, kLimits), Refusal::bad_version);
   r.version = protocol_version;
   r.to = "a";

@@ -106,8 +106,11 @@ sim::MergeTrialSetup loss_setup(const sim::MergeTrialSetup& base, const LossPoin
 struct LossOutcome {
   TrialOutcome outcome;
   std::uint32_t requests = 0;
-  std::uint32_t acquiesced = 0;  ///< windows that passed in silence taken as acquiescence (MergeStats::acquiesced)
-  std::uint32_t violations = 0;  ///< right-of-way violations the referee saw
+  std::uint32_t acquiesced = 0;    ///< windows that passed in silence taken as acquiescence (MergeStats::acquiesced)
+  std::uint32_t violations = 0;    ///< right-of-way violations the referee saw
+  std::uint32_t resent = 0;        ///< requests sent again, not yet echoed (MergeStats::requests_resent)
+  std::uint32_t echo_answers = 0;  ///< sessions ended by f2's echoed answer (MergeStats::echo_answers)
+  std::uint32_t unanswered = 0;    ///< windows a negotiating f2 never echoed (MergeStats::unanswered)
 };
 
 struct LossResults {
@@ -120,7 +123,8 @@ struct LossResults {
 LossResults run_loss(const sim::MergeTrialSetup& base, const std::vector<LossPoint>& points, std::size_t trials,
                      RunnerOptions options);
 
-/// One row of loss.csv: strategy,loss,trials,completed_share,collisions,mean_time_s
+/// One row of loss.csv: strategy,loss,trials,completed_share,collisions,mean_time_s,requests,acquiesced,violations,
+/// resent,echo_answers,unanswered (the counts summed over the point's trials)
 /// (mean_time_s over all trials, a trial not completed counted at the cap, as in fig9.csv).
 struct LossRow {
   std::string strategy;  ///< "rss" or "new"
@@ -129,12 +133,16 @@ struct LossRow {
   double completed_share = 0.0;
   std::size_t collisions = 0;
   double mean_time_s = 0.0;
-  // Not in loss.csv (its columns are fixed); loss_text prints them. 0 after parse_loss_csv.
-  std::size_t requests = 0;    ///< requests sent, over all trials
-  std::size_t acquiesced = 0;  ///< of them, ended in silence taken as acquiescence
-  std::size_t violations = 0;  ///< right-of-way violations, over all trials
+  std::size_t requests = 0;      ///< requests sent, over all trials (a request sent again counts once)
+  std::size_t acquiesced = 0;    ///< of them, ended in silence taken as acquiescence
+  std::size_t violations = 0;    ///< right-of-way violations, over all trials
+  std::size_t resent = 0;        ///< requests sent again because f2's state had not echoed them
+  std::size_t echo_answers = 0;  ///< sessions ended by an answer taken from f2's echo
+  std::size_t unanswered = 0;    ///< windows that ended with a negotiating f2 never echoing the request
 };
-inline constexpr const char* loss_header = "strategy,loss,trials,completed_share,collisions,mean_time_s";
+inline constexpr const char* loss_header =
+    "strategy,loss,trials,completed_share,collisions,mean_time_s,requests,acquiesced,violations,resent,echo_answers,"
+    "unanswered";
 
 std::vector<LossRow> loss_rows(const LossResults& results);
 std::string to_csv(const std::vector<LossRow>& rows);

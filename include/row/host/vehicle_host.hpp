@@ -70,6 +70,7 @@ class VehicleHost {
 
  private:
   void file(const Message& m);  // heard: a state into the perception, anything else into the inbox
+  static void drop_repeats(std::vector<Message>& sent);  // the first of identical messages of a step, only
 
   std::unique_ptr<FaultAgent> fault_;  // before vehicle_, which uses it
   std::unique_ptr<Vehicle> vehicle_;   // on the heap: its address stays when the host moves

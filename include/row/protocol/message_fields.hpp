@@ -27,7 +27,14 @@
   X(target_lane,       target_lane,        target_lane) \
   X(speed_mps,         speed_mps,          speed_mps) \
   X(accel_mps2,        accel_mps2,         accel_mps2) \
-  X(lateral_progress,  lateral_progress,   lateral_progress)
+  X(lateral_progress,  lateral_progress,   lateral_progress) \
+  X(negotiates,        negotiates,         negotiates) \
+  X(grant_to,          grant_to,           grant_to) \
+  X(grant_request,     grant_request,      grant_request) \
+  X(echo_to,           echo_to,            echo_to) \
+  X(echo_request,      echo_request,       echo_request) \
+  X(echo_answer,       echo_answer,        echo_answer) \
+  X(echo_reason,       echo_reason,        echo_reason)
 
 #define ROW_FIELDS_MergeIntent(X) \
   X(vehicle,           vehicle,            vehicle) \

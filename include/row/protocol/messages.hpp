@@ -16,12 +16,31 @@
 namespace row {
 
 /// Version of the negotiation protocol carried in every negotiation message (docs/protocol.md).
-inline constexpr std::uint16_t protocol_version = 1;
+inline constexpr std::uint16_t protocol_version = 2;
 
 using VehicleId = std::string;
 using LaneIndex = std::int32_t;
 /// Unique per requesting vehicle: the pair (requester id, request id) names one negotiation.
 using RequestId = std::uint64_t;
+
+/// Why a responder rejected. Sent on the wire as a number.
+enum class RejectReason : std::uint8_t {
+  none = 0,
+  unsafe_gap = 1,   ///< The requester is inside the responder's forbidden area.
+  policy = 2,       ///< The responder chose not to yield (for example a probabilistic responder).
+  busy = 3,         ///< The area is already granted to another vehicle.
+  bad_request = 4,  ///< A field of the request is invalid.
+};
+
+/// What a vehicle's state says of the newest answer it gave to one request (docs/protocol.md, 3.9). Sent on the
+/// wire as a number.
+enum class EchoAnswer : std::uint8_t {
+  none = 0,     ///< the state echoes no request (echo_to empty)
+  heard = 1,    ///< the request was heard and answered without words: by motion (a silent answer), or not yet
+  consent = 2,  ///< answered with a consent
+  reject = 3,   ///< answered with a reject; echo_reason says why
+};
+inline constexpr EchoAnswer last_echo_answer = EchoAnswer::reject;
 
 /// Topic "row_vehicle_state": keyed by id, published at a fixed rate by every vehicle.
 struct VehicleState {
@@ -34,6 +53,15 @@ struct VehicleState {
   double speed_mps = 0.0;         ///< Longitudinal speed, >= 0.
   double accel_mps2 = 0.0;        ///< Longitudinal acceleration.
   double lateral_progress = 0.0;  ///< 0 in the centre of lane, 1 in the centre of target_lane (A4: both occupied).
+  /// The vehicle's negotiation stance (version 2, docs/protocol.md 3.9). `negotiates` false: it echoes nothing and
+  /// the paper's silence rule applies to it.
+  bool negotiates = false;
+  VehicleId grant_to;           ///< who holds its negotiable area; empty when nobody does
+  RequestId grant_request = 0;  ///< the request it granted; 0 when nobody holds the area
+  VehicleId echo_to;            ///< the requester whose request this sample echoes; empty when none
+  RequestId echo_request = 0;   ///< that request's id
+  EchoAnswer echo_answer = EchoAnswer::none;
+  RejectReason echo_reason = RejectReason::none;  ///< with echo_answer reject: why
 };
 
 /// Topic "row_merge_intent": the turn signal. FCFS between merging vehicles compares `since`.
@@ -58,15 +86,6 @@ struct MergeRequest {
 };
 
 enum class Decision : std::uint8_t { consent = 0, reject = 1 };
-
-/// Why a responder rejected. Sent on the wire as a number.
-enum class RejectReason : std::uint8_t {
-  none = 0,
-  unsafe_gap = 1,   ///< The requester is inside the responder's forbidden area.
-  policy = 2,       ///< The responder chose not to yield (for example a probabilistic responder).
-  busy = 3,         ///< The area is already granted to another vehicle.
-  bad_request = 4,  ///< A field of the request is invalid.
-};
 
 /// Topic "row_merge_response": V_f2's answer.
 struct MergeResponse {
@@ -101,8 +120,9 @@ enum class StatusReason : std::uint8_t {
   yielded = 12,          ///< declined: another merging vehicle holds the right-of-way (FCFS, Section 6.1.3).
   contended = 13,        ///< declined: three or more vehicles want the area; given up for now (Section 6.1).
   gap_lost = 14,         ///< declined: the gap no longer met Eq 3 during the window (or f2 changed).
+  unanswered = 15,       ///< declined: a negotiating f2's state never echoed the request within the window.
 };
-inline constexpr StatusReason last_status_reason = StatusReason::gap_lost;
+inline constexpr StatusReason last_status_reason = StatusReason::unanswered;
 
 /// Topic "row_merge_status": what the merging vehicle did.
 struct MergeStatus {
@@ -163,6 +183,7 @@ const VehicleId& sender_of(const Message& m) noexcept;
 const char* topic_name(Topic t) noexcept;
 const char* to_string(Decision d) noexcept;
 const char* to_string(RejectReason r) noexcept;
+const char* to_string(EchoAnswer a) noexcept;
 const char* to_string(MergePhase p) noexcept;
 const char* to_string(StatusReason r) noexcept;
 

@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <utility>
+#include <vector>
 
 #include "row/model/params.hpp"
 #include "row/model/random.hpp"
@@ -79,6 +80,17 @@ class HumanLikeResponder final : public ResponderPolicy {
   double p_;
 };
 
+/// What a responder's state says of one answer it gave (VehicleState echo_*, docs/protocol.md 3.9).
+struct AnswerEcho {
+  VehicleId to;           ///< the requester
+  RequestId request = 0;  ///< its request
+  EchoAnswer answer = EchoAnswer::heard;
+  RejectReason reason = RejectReason::none;
+};
+
+/// @return how a state echoes `answer`: heard for the silent ones.
+EchoAnswer echo_of(Answer answer) noexcept;
+
 /// Counters of the responder endpoint.
 struct ResponderStats {
   std::uint64_t answered = 0;
@@ -104,6 +116,13 @@ class ResponderEndpoint {
 
   /// The vehicle that holds this responder's negotiable area now, if any.
   const std::optional<VehicleId>& granted_to() const noexcept { return granted_to_; }
+  /// The request the holder was granted the area for; 0 when nobody holds it.
+  RequestId granted_request() const noexcept { return granted_request_; }
+  /// @brief The answer a state written at `now` echoes: of the answers whose request was handled (first or again)
+  /// less than one feedback window before `now`, the one at position `turn` modulo their number, in the order they
+  /// were first decided; std::nullopt when there is none. Answers older than that are forgotten here (not in the
+  /// duplicate store).
+  std::optional<AnswerEcho> echo(Time now, std::uint64_t turn);
   /// The answer given to the newest (not ignored) request.
   std::optional<Answer> last_answer() const noexcept { return last_answer_; }
   const ResponderStats& stats() const noexcept { return stats_; }
@@ -113,8 +132,13 @@ class ResponderEndpoint {
   VehicleId self_;
   std::unique_ptr<ResponderPolicy> policy_;
   std::map<std::pair<VehicleId, RequestId>, std::pair<Answer, std::optional<MergeResponse>>> answered_;
+  void echo_until(const std::pair<VehicleId, RequestId>& key, Time until);
+
   std::optional<VehicleId> granted_to_;
+  RequestId granted_request_ = 0;
   std::optional<Answer> last_answer_;
+  /// The answers to echo, oldest decision first, each with the end of its echo.
+  std::vector<std::pair<std::pair<VehicleId, RequestId>, Time>> echoing_;
   ResponderStats stats_;
 };
 

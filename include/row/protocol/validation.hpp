@@ -25,8 +25,9 @@ enum class Refusal : std::uint8_t {
   stamp_too_old,    ///< A time stamp further behind the receiver's time than max_age.
   self_addressed,   ///< A request or response whose sender and addressee are the same vehicle.
   wrong_partition,  ///< A sample whose sender is not the DDS partition it was published in (BackendConfig::partition).
+  bad_stance,       ///< A state whose negotiation stance contradicts itself (docs/protocol.md 1.5, rule 8).
 };
-inline constexpr std::size_t refusal_count = 10;
+inline constexpr std::size_t refusal_count = 11;
 
 /// @return a short name, e.g. "out_of_range".
 const char* to_string(Refusal r) noexcept;

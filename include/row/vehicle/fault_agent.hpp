@@ -33,6 +33,8 @@ class FaultAgent {
   virtual bool shows_silent_answers() const noexcept { return true; }
   /// Changes what the vehicle sends this step (drop, hold, add, rewrite).
   virtual void filter(Time now, const VehicleState& self, std::vector<Message>& outbox);
+  /// Changes the negotiation stance the vehicle's state shows this step (VehicleState negotiates, grant_*, echo_*).
+  virtual void stance(Time now, VehicleState& state);
   /// @return samples to write past the writer's own validation (malformed on purpose).
   virtual std::vector<Message> raw_extras(Time now, const VehicleState& self);
   /// Whether the vehicle still runs after a step at `now`.

@@ -98,9 +98,11 @@ GapScene gap_scene(const VehicleState& ego, const Neighbours& n, const Params& p
 /// @return true when `v`'s newest state is younger than state_freshness at `now` and its stream is not lost.
 bool stream_fresh(const Perceived& v, Time now, const Params& p) noexcept;
 
-/// @brief Dead reckoning: a vehicle whose stream is stale or lost has not stopped where it was last heard; it is
-/// taken to go on at its last speed. @return `perceived` with every stale vehicle moved to where it would be at
-/// `now` (its stamp unchanged, so it stays stale), or std::nullopt when every stream is fresh.
+/// @brief Dead reckoning: a vehicle has not stopped where its newest state put it. A vehicle whose stream is stale
+/// or lost is taken to go on at its last speed (acceleration 0); one whose stream is fresh but whose newest state is
+/// older than `now` (samples lost, or delayed) at its last speed and acceleration, until it would stop (speed kept
+/// in [0, v_max]). @return `perceived` with every vehicle stamped before `now` moved to where it would be at `now`
+/// (its stamp unchanged, so freshness is judged as before), or std::nullopt when every state is stamped `now`.
 std::optional<Perception> dead_reckoned(const Perception& perceived, Time now, const Params& p);
 
 }  // namespace row

@@ -46,6 +46,9 @@ struct MergeStats {
   std::uint32_t unsafe_silence = 0;     ///< window passed in silence, f2 stale or accelerating
   std::uint32_t cancelled = 0;          ///< the gap went away during the window
   std::uint32_t responses_ignored = 0;  ///< unknown, late or wrongly addressed responses
+  std::uint32_t requests_resent = 0;    ///< requests sent again because f2's state had not echoed them
+  std::uint32_t echo_answers = 0;       ///< sessions ended by f2's echoed answer, its response not (yet) heard
+  std::uint32_t unanswered = 0;         ///< windows that ended with a negotiating f2 never echoing the request
   std::uint32_t returns = 0;            ///< lateral moves abandoned (Section 6.2)
   std::optional<Time> started_at;       ///< first lateral move started
   std::optional<Time> completed_at;     ///< target lane reached

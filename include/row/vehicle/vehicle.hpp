@@ -73,6 +73,8 @@ class Vehicle {
   double driving_acceleration(Time now, const Perception& perceived);
   void answer_requests(Time now, const Perception& perceived, const std::vector<Message>& inbox,
                        std::vector<Message>& outbox);
+  /// Writes the negotiation stance into the state this step publishes (docs/protocol.md 3.9).
+  void show_stance(Time now);
   double merging_acceleration(Time now, Duration dt, const Perception& perceived, const std::vector<Message>& inbox,
                               std::vector<Message>& outbox);
   double grant_limit(const Perception& perceived, double a) const;
