@@ -1,3 +1,6 @@
+# Both are CPU-bound (cmake --install, a compile, cpack's strip and compression, a fleet): about 15 s and 53 s on a
+# quiet machine, up to 450 s and 603 s at a load average of 130-270 (a flake hunt, docs/testing.md). Their TIMEOUT
+# is a hang bound above that.
 # The installed tree as another project sees it (cmake/install.cmake): cmake --install into a staging folder,
 # examples/own_loop built against it with find_package(row) and run, in-process and over Cyclone DDS.
 if(ROW_WITH_CYCLONEDDS)
@@ -5,7 +8,7 @@ if(ROW_WITH_CYCLONEDDS)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_example.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR}
                    ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/scripts/netns-run)
   set_tests_properties(install.own_loop_builds_and_runs_from_the_installed_tree PROPERTIES
-                       LABELS "install;cyclonedds" TIMEOUT 600)
+                       LABELS "install;cyclonedds" TIMEOUT 1500)
 endif()
 # The .deb (cpack -G DEB) as a machine that installs it sees it: its row, from the unpacked tree, runs the default
 # fleet.
@@ -15,6 +18,6 @@ if(ROW_WITH_CYCLONEDDS)
     add_test(NAME install.deb_runs_the_default_fleet
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deb_runs_fleet.sh ${CMAKE_CPACK_COMMAND} ${PROJECT_BINARY_DIR}
                      ${PROJECT_SOURCE_DIR}/scripts/netns-run)
-    set_tests_properties(install.deb_runs_the_default_fleet PROPERTIES LABELS "install;cyclonedds;fleet" TIMEOUT 600)
+    set_tests_properties(install.deb_runs_the_default_fleet PROPERTIES LABELS "install;cyclonedds;fleet" TIMEOUT 1500)
   endif()
 endif()
