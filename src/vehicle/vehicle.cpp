@@ -41,6 +41,7 @@ Vehicle::Vehicle(const VehicleSetup& setup, const Params& params, Rng rng, Fault
   state_.lane = setup.lane;
   state_.target_lane = setup.lane;
   state_.speed_mps = setup.speed_mps;
+  state_.negotiates = true;  // from the initial state on (docs/protocol.md 1.4): nothing granted, nothing to echo
   lateral_.lane = setup.lane;
   lateral_.target_lane = setup.lane;
   if (setup.role == Role::merging) {
