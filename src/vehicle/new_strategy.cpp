@@ -57,15 +57,14 @@ class NewStrategy final : public MergingBase {
       if (s.on_response(response, in.now) != ResponseHandling::accepted) ++stats_.responses_ignored;
     }
     const auto it = in.perceived->find(f2_id);
+    const VehicleState* f2 = it != in.perceived->end() ? &it->second.state : nullptr;
     ResponderObservation seen;
-    if (it != in.perceived->end()) {
-      const VehicleState& f2 = it->second.state;
+    if (f2) {
       seen.stream_fresh = stream_fresh(it->second, in.now, p);
-      seen.accelerating = f2.accel_mps2 > p.accel_tolerance_mps2;
-      seen.decelerating = f2.accel_mps2 < -p.accel_tolerance_mps2;
-      seen.negotiates = f2.negotiates;
-      seen.granted_to_other = !f2.grant_to.empty() && f2.grant_to != setup_.self;
-      if (seen.stream_fresh) s.on_echo(f2, in.now);
+      seen.accelerating = f2->accel_mps2 > p.accel_tolerance_mps2;
+      seen.decelerating = f2->accel_mps2 < -p.accel_tolerance_mps2;
+      seen.negotiates = f2->negotiates;
+      seen.granted_to_other = !f2->grant_to.empty() && f2->grant_to != setup_.self;
     }
     // f2 is no longer the follower of our gap, or the gap no longer meets Eq 3 rows 1-3: cancel.
     const bool same_f2 = n.f2 && n.f2->state.id == f2_id;
@@ -77,6 +76,7 @@ class NewStrategy final : public MergingBase {
     }
     // f2's state stream stopped (crashed, frozen, cut off): nothing it might say can be trusted to hold.
     if (!s.ended() && !seen.stream_fresh) s.abort(in.now);
+    if (!s.ended() && f2) s.on_echo(*f2, in.now);  // version 2: the answer f2's state echoes (protocol.md 2.2, 5)
     if (!s.ended()) s.on_observation(seen, in.now);
     if (auto deadline = s.next_deadline(); deadline && in.now >= *deadline) s.on_deadline(in.now, seen);
     if (!s.ended()) {
