@@ -43,7 +43,6 @@ ResponseHandling RequesterSession::on_response(const MergeResponse& r, Time now)
 void RequesterSession::on_echo(const VehicleState& f2, Time now) {
   if (ended() || now >= deadline_ || !f2.negotiates || f2.id != request_.to) return;
   if (f2.echo_to != request_.from || f2.echo_request != request_.request_id) return;
-  acknowledged_ = true;
   if (f2.echo_answer == EchoAnswer::heard) heard_ = true;
   if (f2.echo_answer != EchoAnswer::consent && f2.echo_answer != EchoAnswer::reject) return;
   answered_by_echo_ = true;
@@ -62,7 +61,7 @@ void RequesterSession::on_observation(const ResponderObservation& o, Time now) {
 }
 
 std::optional<MergeRequest> RequesterSession::resend(Time now) {
-  if (ended() || now >= deadline_ || acknowledged_ || sends_ >= max_request_sends) return std::nullopt;
+  if (ended() || now >= deadline_ || heard_ || sends_ >= max_request_sends) return std::nullopt;
   if (now - last_sent_ < request_resend_interval) return std::nullopt;
   ++sends_;
   last_sent_ = now;
@@ -80,9 +79,13 @@ void RequesterSession::on_deadline(Time now, const ResponderObservation& o) {
   if (ended() || now < deadline_) return;
   // Safety rule: silence is acquiescence only while f2 is visibly alive and not accelerating; from a negotiating
   // f2, only after its state said it heard the request, and only while it grants nobody else.
-  if (o.negotiates && !acknowledged_) return finish(SessionEnd::unanswered, now);
+  // (An open session's request was acknowledged exactly when it was heard: an echoed answer in words ends it.)
   const bool calm = o.stream_fresh && !o.accelerating && !(o.negotiates && o.granted_to_other);
-  finish(calm ? SessionEnd::acquiesced : SessionEnd::unsafe_silence, now);
+  if (o.negotiates && !heard_) {
+    finish(SessionEnd::unanswered, now);
+  } else {
+    finish(calm ? SessionEnd::acquiesced : SessionEnd::unsafe_silence, now);
+  }
 }
 
 void RequesterSession::cancel(Time now) {

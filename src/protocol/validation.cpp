@@ -55,8 +55,8 @@ Check check_stance(const VehicleState& m, const ValidationLimits& l) {
   const bool echo_whole =
       m.echo_to.empty() ? m.echo_request == 0 && m.echo_answer == EchoAnswer::none : m.echo_answer != EchoAnswer::none;
   const bool reason_fits = m.echo_answer == EchoAnswer::reject || m.echo_reason == RejectReason::none;
-  const bool silent = m.negotiates || (m.grant_to.empty() && m.echo_to.empty());
-  return grant_whole && echo_whole && reason_fits && silent ? Check{} : Refusal::bad_stance;
+  const bool stance_allowed = m.negotiates || (m.grant_to.empty() && m.echo_to.empty());
+  return grant_whole && echo_whole && reason_fits && stance_allowed ? Check{} : Refusal::bad_stance;
 }
 
 Check check(const VehicleState& m, Time now, const ValidationLimits& l) {

@@ -113,7 +113,7 @@ class RequesterSession {
   /// The reason of the reject that ended the session, from its response or its echo.
   std::optional<RejectReason> reject_reason() const noexcept { return reject_reason_; }
   /// Whether f2's state echoed this request; whether an echo (not a response) ended the session.
-  bool acknowledged() const noexcept { return acknowledged_; }
+  bool acknowledged() const noexcept { return heard_ || answered_by_echo_; }
   bool answered_by_echo() const noexcept { return answered_by_echo_; }
   unsigned sends() const noexcept { return sends_; }
 
@@ -126,8 +126,7 @@ class RequesterSession {
   Time ended_at_{};
   std::optional<MergeResponse> response_;
   std::optional<RejectReason> reject_reason_;
-  bool acknowledged_ = false;
-  bool heard_ = false;
+  bool heard_ = false;  ///< f2's state echoed the request as heard (answered without words)
   bool answered_by_echo_ = false;
   Time last_sent_;
   unsigned sends_ = 1;
