@@ -121,7 +121,7 @@ std::string start_peers(const LatencyOptions& o, Launcher& launcher) {
   }
   if (!launcher.start_peer(raw_responder_id,
                            {"--role=responder", common, "--domain=" + std::to_string(o.domain),
-                            std::string{"--id="} + raw_responder_id, "--position=-40", limit},
+                            std::string{"--id="} + raw_responder_id, "--position=-40", "--lane=2", limit},
                            error)) {
     return error;
   }

@@ -65,9 +65,12 @@ std::optional<MergeResponse> answer(ResponderEndpoint& responder, const MergeReq
                                     const Neighbours& neighbours, Time now, Rng& rng) {
   ResponderContext c;
   c.own_speed_mps = self.speed_mps;
+  c.own_lane = self.lane;
+  c.own_target_lane = self.target_lane;
   c.gap_to_requester_m = request.gap_m;
   if (const VehicleState* ego = neighbours.find(request.from)) {
     c.requester_speed_mps = ego->speed_mps;
+    c.requester_lane = ego->lane;
     c.gap_to_requester_m = std::abs(ego->position_m - self.position_m);
   }
   return responder.on_request(request, c, now, rng);

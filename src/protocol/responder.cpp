@@ -26,7 +26,8 @@ EchoAnswer echo_of(Answer a) noexcept {
   return EchoAnswer::heard;
 }
 
-RejectReason ResponderPolicy::reject_reason(const MergeRequest&, const ResponderContext& c) const {
+RejectReason ResponderPolicy::reject_reason(const MergeRequest& r, const ResponderContext& c) const {
+  if (!request_fits_lanes(r, c)) return RejectReason::bad_request;
   return request_is_safe(c) ? RejectReason::policy : RejectReason::unsafe_gap;
 }
 
@@ -36,14 +37,19 @@ bool request_is_safe(const ResponderContext& c) noexcept {
   return forbidden && *c.gap_to_requester_m >= *forbidden;
 }
 
-Answer RationalResponder::answer(const MergeRequest&, const ResponderContext& c, Rng&) {
-  return request_is_safe(c) ? Answer::consent : Answer::reject;
+bool request_fits_lanes(const MergeRequest& r, const ResponderContext& c) noexcept {
+  const bool own = r.target_lane == c.own_lane || r.target_lane == c.own_target_lane;
+  return own && c.requester_lane != r.target_lane;
 }
 
-Answer ProbabilisticResponder::answer(const MergeRequest&, const ResponderContext& c, Rng& rng) {
+Answer RationalResponder::answer(const MergeRequest& r, const ResponderContext& c, Rng&) {
+  return request_fits_lanes(r, c) && request_is_safe(c) ? Answer::consent : Answer::reject;
+}
+
+Answer ProbabilisticResponder::answer(const MergeRequest& r, const ResponderContext& c, Rng& rng) {
   // Draw first, so that the random stream does not depend on the geometry.
   const bool willing = rng.bernoulli(p_);
-  return willing && request_is_safe(c) ? Answer::consent : Answer::reject;
+  return willing && request_fits_lanes(r, c) && request_is_safe(c) ? Answer::consent : Answer::reject;
 }
 
 RejectReason ProbabilisticResponder::reject_reason(const MergeRequest& r, const ResponderContext& c) const {

@@ -89,10 +89,13 @@ void Vehicle::answer_requests(Time now, const Perception& perceived, const std::
     if (!request) continue;
     ResponderContext c;
     c.own_speed_mps = state_.speed_mps;
+    c.own_lane = state_.lane;
+    c.own_target_lane = state_.target_lane;
     c.params = params_;
     if (const auto it = perceived.find(request->from); it != perceived.end()) {
       c.requester_speed_mps = it->second.state.speed_mps;
       c.gap_to_requester_m = gap_behind(it->second.state, state_, params_);
+      c.requester_lane = it->second.state.lane;
     }
     if (auto response = responder_->on_request(*request, c, now, rng_)) outbox.emplace_back(*response);
     const auto answer = responder_->last_answer();

@@ -22,8 +22,10 @@ MergeRequest request(RequestId id, VehicleId from = "ego", VehicleId to = "f2") 
 ResponderContext context(double gap_m) {
   ResponderContext c;
   c.own_speed_mps = 20.0;
+  c.own_lane = c.own_target_lane = 2;  // the lane request() asks for
   c.requester_speed_mps = 20.0;
   c.gap_to_requester_m = gap_m;
+  c.requester_lane = 1;
   return c;
 }
 
@@ -124,6 +126,63 @@ TEST(ProbabilisticResponder, NeverConsentsToAnUnsafeRequest) {
   EXPECT_EQ(policy.answer(request(1), context(5.0), rng), Answer::reject);
   EXPECT_EQ(policy.reject_reason(request(1), context(5.0)), RejectReason::unsafe_gap);
   EXPECT_EQ(policy.reject_reason(request(1), context(50.0)), RejectReason::policy);
+}
+
+// docs/protocol.md 3.5: a request fits when its target lane is the responder's lane or the lane it is moving into,
+// and the requester is not known to stand in that lane already.
+TEST(RequestFitsLanes, TheTargetLaneMustBeTheRespondersAndNotTheRequesters) {
+  ResponderContext c = context(40.0);  // own lane 2, requester in lane 1; request() asks for lane 2
+  EXPECT_TRUE(request_fits_lanes(request(1), c));
+  c.own_lane = c.own_target_lane = 3;
+  EXPECT_FALSE(request_fits_lanes(request(1), c));
+  c.own_target_lane = 2;  // in lane 3, moving into lane 2
+  EXPECT_TRUE(request_fits_lanes(request(1), c));
+  c.own_lane = 2;
+  c.own_target_lane = 3;  // in lane 2, moving out of it: still there until the move completes
+  EXPECT_TRUE(request_fits_lanes(request(1), c));
+  c = context(40.0);
+  c.requester_lane = 2;  // the requester is in the lane it asks for
+  EXPECT_FALSE(request_fits_lanes(request(1), c));
+  c.requester_lane.reset();  // never heard: the lanes cannot say no (the gap can, Section 3.5)
+  EXPECT_TRUE(request_fits_lanes(request(1), c));
+}
+
+TEST(ResponderEndpoint, ARequestForAnotherLaneIsRejectedAsBadRequestAndGrantsNothing) {
+  Rng rng(1);
+  ResponderEndpoint f2("f2", std::make_unique<RationalResponder>());
+  ResponderContext c = context(40.0);  // safe by the gap
+  c.own_lane = c.own_target_lane = 1;
+  const auto no = f2.on_request(request(1), c, seconds{1}, rng);
+  ASSERT_TRUE(no);
+  EXPECT_EQ(no->decision, Decision::reject);
+  EXPECT_EQ(no->reason, RejectReason::bad_request);
+  EXPECT_FALSE(f2.granted_to());
+  const auto echo = f2.echo(seconds{1}, 0);
+  ASSERT_TRUE(echo);
+  EXPECT_EQ(echo->answer, EchoAnswer::reject);
+  EXPECT_EQ(echo->reason, RejectReason::bad_request);
+}
+
+TEST(ProbabilisticResponder, DrawsAlsoForAMisfitRequestAndRejectsItAsBadRequest) {
+  ResponderContext misfit = context(40.0);
+  misfit.requester_lane = 2;
+  Rng a(5);
+  Rng b(5);
+  ProbabilisticResponder policy(1.0);
+  EXPECT_EQ(policy.answer(request(1), misfit, a), Answer::reject);
+  EXPECT_EQ(policy.reject_reason(request(1), misfit), RejectReason::bad_request);
+  EXPECT_EQ(policy.answer(request(1), context(40.0), b), Answer::consent);
+  EXPECT_EQ(a.uniform(), b.uniform());  // one draw each: the stream does not depend on the lanes
+}
+
+TEST(HumanLikeResponder, DoesNotReadTheLanes) {
+  ResponderContext misfit = context(40.0);
+  misfit.own_lane = misfit.own_target_lane = 0;
+  Rng a(9);
+  Rng b(9);
+  HumanLikeResponder fit(0.5);
+  HumanLikeResponder unfit(0.5);
+  for (int i = 0; i < 50; ++i) EXPECT_EQ(fit.answer(request(1), context(40.0), a), unfit.answer(request(1), misfit, b));
 }
 
 TEST(HumanLikeResponder, NeverSendsAMessage) {

@@ -313,6 +313,7 @@ int main(int argc, char** argv) {
       if (request && role == "responder" && request->to == id) {
         ResponderContext c;
         c.own_speed_mps = 20.0;
+        c.own_lane = c.own_target_lane = request->target_lane;  // a probe stands in the lane asked for
         c.requester_speed_mps = 20.0;
         c.gap_to_requester_m = 50.0;
         if (auto response = responder.on_request(*request, c, now(), rng)) t.publish(*response, now());

@@ -30,8 +30,11 @@ const char* to_string(Answer a) noexcept;
 /// What the responder perceives when it decides.
 struct ResponderContext {
   double own_speed_mps = 0.0;
+  LaneIndex own_lane = 0;                     ///< the responder's lane (its origin lane during a lateral move)
+  LaneIndex own_target_lane = 0;              ///< == own_lane unless the responder is changing lanes
   std::optional<double> requester_speed_mps;  ///< unknown when the requester's state was not received
   std::optional<double> gap_to_requester_m;   ///< d(ego, f2) as f2 sees it
+  std::optional<LaneIndex> requester_lane;    ///< the lane of the requester's newest state, when one was received
   Params params;
 };
 
@@ -48,7 +51,12 @@ class ResponderPolicy {
 /// @return true when the requester is known to be outside the responder's forbidden area, F(f2, ego) (Eq 6).
 bool request_is_safe(const ResponderContext& context) noexcept;
 
-/// A rational automated vehicle: consents exactly when the request is safe for it, rejects (unsafe_gap) otherwise.
+/// @return true when the responder can take `request`: its `target_lane` is a lane the responder occupies (`own_lane`,
+/// or `own_target_lane`), and the requester is not known to be in that lane already (docs/protocol.md 3.5).
+bool request_fits_lanes(const MergeRequest& request, const ResponderContext& context) noexcept;
+
+/// A rational automated vehicle: consents exactly when the request fits its lanes and is safe for it; rejects
+/// otherwise (bad_request when it does not fit the lanes, else unsafe_gap).
 class RationalResponder final : public ResponderPolicy {
  public:
   Answer answer(const MergeRequest& request, const ResponderContext& context, Rng& rng) override;
