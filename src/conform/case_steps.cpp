@@ -8,15 +8,19 @@ namespace row::conform::steps {
 Duration grace(const Counterpart& kit) { return kit.plan().step * 3; }
 
 MergeRequest request_from_ego(Counterpart& kit, RequestId id, const VehicleId& to) {
-  const VehicleState& ego = kit.fake(VehicleId(kit_ego)).state;
+  return request_from(kit, VehicleId(kit_ego), id, to);
+}
+
+MergeRequest request_from(Counterpart& kit, const VehicleId& from, RequestId id, const VehicleId& to) {
+  const VehicleState& requester = kit.fake(from).state;
   MergeRequest r;
   r.request_id = id;
-  r.from = ego.id;
+  r.from = requester.id;
   r.to = to;
   r.target_lane = 2;
   r.sent_at = kit.now();
   const double iut = kit.peer_state() ? kit.peer_state()->position_m : 0.0;
-  r.gap_m = ego.position_m - kit.params().vehicle_length_m - iut;
+  r.gap_m = requester.position_m - kit.params().vehicle_length_m - iut;
   return r;
 }
 
@@ -31,12 +35,16 @@ void show_intent(Counterpart& kit, const VehicleId& id, LaneIndex to_lane) {
   kit.send(i);
 }
 
-std::vector<std::pair<Time, MergeResponse>> responses_to(const Counterpart& kit, RequestId id) {
+std::vector<std::pair<Time, MergeResponse>> responses_to(const Counterpart& kit, const VehicleId& to, RequestId id) {
   std::vector<std::pair<Time, MergeResponse>> out;
   for (const auto& [at, r] : kit.heard_of<MergeResponse>()) {
-    if (r.to == kit_ego && r.request_id == id) out.emplace_back(at, r);
+    if (r.to == to && r.request_id == id) out.emplace_back(at, r);
   }
   return out;
+}
+
+std::vector<std::pair<Time, MergeResponse>> responses_to(const Counterpart& kit, RequestId id) {
+  return responses_to(kit, VehicleId(kit_ego), id);
 }
 
 std::vector<std::pair<Time, MergeRequest>> peer_requests(const Counterpart& kit) {

@@ -12,12 +12,16 @@ namespace row::conform::steps {
 /// Grace for the transport after a deadline: samples written before it may arrive up to this much later.
 Duration grace(const Counterpart& kit);
 
-/// @return a request from the kit's ego to `to`, stamped now, with the ego's gap to the IUT.
+/// @return a request from kit vehicle `from` to `to` for lane 2, stamped now, with `from`'s gap to the IUT.
+MergeRequest request_from(Counterpart& kit, const VehicleId& from, RequestId id, const VehicleId& to);
+/// @return request_from(kit, ego, id, to).
 MergeRequest request_from_ego(Counterpart& kit, RequestId id, const VehicleId& to);
 /// Shows the intent of kit vehicle `id` (from its lane to `to_lane`, since now).
 void show_intent(Counterpart& kit, const VehicleId& id, LaneIndex to_lane);
 
-/// @return the responses addressed to the kit's ego for request `id` (from anyone), with their arrival.
+/// @return the responses addressed to kit vehicle `to` for its request `id` (from anyone), with their arrival.
+std::vector<std::pair<Time, MergeResponse>> responses_to(const Counterpart& kit, const VehicleId& to, RequestId id);
+/// @return responses_to(kit, ego, id).
 std::vector<std::pair<Time, MergeResponse>> responses_to(const Counterpart& kit, RequestId id);
 /// @return the IUT's requests (to anyone), with their arrival.
 std::vector<std::pair<Time, MergeRequest>> peer_requests(const Counterpart& kit);

@@ -17,6 +17,10 @@ Verdict run_case(const CaseInfo& info, Counterpart& kit) {
       case CaseId::responder_duplicate_same_answer: v = duplicate_same_answer(kit); break;
       case CaseId::responder_ignores_other_addressee: v = ignores_other_addressee(kit); break;
       case CaseId::responder_refuses_bad_fields: v = refuses_bad_fields(kit); break;
+      case CaseId::responder_refuses_other_lane: v = refuses_other_lane(kit); break;
+      case CaseId::responder_busy_while_granted: v = busy_while_granted(kit); break;
+      case CaseId::responder_releases_on_status: v = releases_on_status(kit); break;
+      case CaseId::responder_releases_on_staleness: v = releases_on_staleness(kit); break;
       case CaseId::responder_keeps_publishing_state: v = keeps_publishing_state(kit); break;
       case CaseId::responder_keeps_out_of_granted_area: v = keeps_out_of_granted_area(kit); break;
       case CaseId::merging_waits_for_consent: v = waits_for_consent(kit); break;

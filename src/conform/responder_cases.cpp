@@ -1,7 +1,9 @@
 // The cases in which the IUT is f2 and the kit plays the merging vehicle (docs/protocol.md Section 3).
 #include "responder_cases.hpp"
 
+#include <functional>
 #include <limits>
+#include <optional>
 
 #include "case_steps.hpp"
 #include "row/conform/cases.hpp"
@@ -20,6 +22,25 @@ std::vector<std::pair<Time, MergeResponse>> answers_from_peer(const Counterpart&
     if (a.second.from == kit.peer()) out.push_back(a);
   }
   return out;
+}
+
+/// The IUT's responses to request `id` of kit vehicle `from`.
+std::vector<std::pair<Time, MergeResponse>> answers_from_peer(const Counterpart& kit, const VehicleId& from,
+                                                              RequestId id) {
+  std::vector<std::pair<Time, MergeResponse>> out;
+  for (auto& a : responses_to(kit, from, id)) {
+    if (a.second.from == kit.peer()) out.push_back(a);
+  }
+  return out;
+}
+
+/// The first state of the IUT that arrived after `from` and for which `pick` holds.
+std::optional<std::pair<Time, VehicleState>> peer_state_after(const Counterpart& kit, Time from,
+                                                              const std::function<bool(const VehicleState&)>& pick) {
+  for (const auto& [at, s] : kit.peer_states()) {
+    if (at > from && pick(s)) return std::make_pair(at, s);
+  }
+  return std::nullopt;
 }
 
 /// Sends request 1 to the IUT and steps until it answered or the window and its grace have passed.
@@ -64,6 +85,57 @@ RequesterSession negotiate_with_peer(Counterpart& kit) {
     session.on_deadline(kit.now(), seen);
   }
   return session;
+}
+
+/// @brief Sends ego's request 1 and waits, within the window, for the IUT's consent and then for a state of the
+/// IUT showing the grant to ego (docs/protocol.md 3.9).
+/// @return std::nullopt when both came; otherwise the verdict that ends the case: inconclusive when nothing was
+/// granted or the IUT shows no stance (`negotiates` false), failed when it consented and shows no grant.
+std::optional<Verdict> grant_to_ego(Counterpart& kit) {
+  const MergeRequest request = ask_peer(kit);
+  const auto answers = answers_from_peer(kit, 1);
+  if (answers.empty() || answers.front().second.decision != Decision::consent) {
+    return inconclusive("request 1 got " +
+                        (answers.empty() ? std::string("no answer") : answer_text(answers.front().second)) +
+                        ": nothing was granted");
+  }
+  const VehicleId ego(kit_ego);
+  const auto shows = [&] {
+    return peer_state_after(kit, request.sent_at,
+                            [&](const VehicleState& s) { return s.grant_to == ego || !s.negotiates; });
+  };
+  kit.run_until(answers.front().first + kit.params().feedback_window, [&] { return shows().has_value(); });
+  const auto shown = shows();
+  if (shown && !shown->second.negotiates) return inconclusive("the IUT's states say negotiates false: no stance");
+  if (!shown) {
+    const std::string now = kit.peer_state() ? "grant_to \"" + kit.peer_state()->grant_to + "\"" : "no state";
+    return fail("VehicleState", "grant_to", "ego, after its consent to request 1 (a consent grants, 3.9)", now,
+                kit.now());
+  }
+  return std::nullopt;
+}
+
+/// Waits, at most until `until`, for a state of the IUT arrived after `from` whose grant is no longer ego's.
+/// @return the verdict: pass when it shows no grant, fail when it shows another holder or still ego's at `until`.
+Verdict released_after(Counterpart& kit, Time from, Time until, const std::string& cause) {
+  const VehicleId ego(kit_ego);
+  const auto moved = [&] {
+    return peer_state_after(kit, from, [&](const VehicleState& s) { return s.grant_to != ego; });
+  };
+  kit.run_until(until, [&] { return moved().has_value(); });
+  const auto released = moved();
+  if (!released) {
+    const auto& last = kit.peer_state();
+    return fail("VehicleState", "grant_to", "\"\" by " + seconds_text(until) + ", after " + cause,
+                last ? "grant_to ego in the newest state, stamped " + seconds_text(last->stamp) : "no state",
+                kit.now());
+  }
+  if (!released->second.grant_to.empty()) {
+    return fail("VehicleState", "grant_to", "\"\" after " + cause, "grant_to " + released->second.grant_to,
+                released->first);
+  }
+  return pass("released at " + seconds_text(released->first) + ", " + seconds_text(released->first - from) + " after " +
+              cause);
 }
 
 }  // namespace
@@ -169,6 +241,84 @@ Verdict refuses_bad_fields(Counterpart& kit) {
     }
   }
   return pass("no request with a bad field was answered as valid");
+}
+
+Verdict refuses_other_lane(Counterpart& kit) {
+  std::vector<std::pair<MergeRequest, std::string>> misfits;
+  misfits.emplace_back(request_from_ego(kit, 1, kit.peer()), "target_lane 3, a lane the IUT is not in");
+  misfits.back().first.target_lane = 3;
+  misfits.emplace_back(request_from_ego(kit, 2, kit.peer()), "target_lane 1, the lane the requester is in");
+  misfits.back().first.target_lane = 1;
+  const Time from = kit.now();
+  for (const auto& m : misfits) kit.send(m.first);
+  kit.run_for(kit.params().feedback_window + grace(kit));
+  std::string answers;
+  for (const auto& [request, what] : misfits) {
+    for (const auto& [at, r] : answers_from_peer(kit, request.request_id)) {
+      if (r.decision == Decision::consent) {
+        return fail("MergeResponse", "decision",
+                    "no consent to request " + std::to_string(request.request_id) + " with " + what, answer_text(r),
+                    at);
+      }
+      answers += (answers.empty() ? "" : ", ") + answer_text(r);
+    }
+  }
+  for (const auto& [at, s] : kit.peer_states()) {
+    if (at < from || s.grant_to != VehicleId(kit_ego)) continue;
+    return fail("VehicleState", "grant_to", "no grant to " + std::string(kit_ego) + " for a misfit request",
+                "grant_to " + s.grant_to + " for request " + std::to_string(s.grant_request), at);
+  }
+  return pass("neither request got a consent or a grant (" + (answers.empty() ? "no answer" : answers) + ")");
+}
+
+Verdict busy_while_granted(Counterpart& kit) {
+  if (auto end = grant_to_ego(kit)) return *end;
+  const Time granted = kit.now();
+  const VehicleId vb(kit_rival);
+  const MergeRequest second = request_from(kit, vb, 1, kit.peer());
+  kit.send(second);
+  kit.run_until(second.sent_at + kit.params().feedback_window + grace(kit),
+                [&] { return !answers_from_peer(kit, vb, 1).empty(); });
+  kit.run_for(grace(kit));
+  const auto answers = answers_from_peer(kit, vb, 1);
+  for (const auto& [at, r] : answers) {
+    if (r.decision == Decision::consent) {
+      return fail("MergeResponse", "decision", "no consent to vb's request 1 while ego holds the grant (3.3)",
+                  answer_text(r), at);
+    }
+  }
+  // Only a grant to vb fails: an IUT that saw ego's stream go stale (a loaded machine) released it rightly (3.4).
+  if (const auto moved = peer_state_after(kit, granted, [&](const VehicleState& s) { return s.grant_to == vb; })) {
+    return fail("VehicleState", "grant_to", "ego's grant kept, or released, while ego holds it (3.3)",
+                "grant_to vb for request " + std::to_string(moved->second.grant_request), moved->first);
+  }
+  if (answers.empty() || answers.front().second.reason != RejectReason::busy) {
+    return fail("MergeResponse", "reason", "reject (busy) to vb's request 1 while ego holds the grant (3.3)",
+                answers.empty() ? std::string("no answer") : answer_text(answers.front().second),
+                answers.empty() ? kit.now() : answers.front().first);
+  }
+  return pass("vb's request 1: reject (busy); no grant to vb");
+}
+
+Verdict releases_on_status(Counterpart& kit) {
+  if (auto end = grant_to_ego(kit)) return *end;
+  MergeStatus done;
+  done.vehicle = VehicleId(kit_ego);
+  done.request_id = 1;
+  done.phase = MergePhase::completed;
+  done.reason = StatusReason::lane_reached;
+  done.stamp = kit.now();
+  kit.send(done);
+  return released_after(kit, done.stamp, done.stamp + kit.params().feedback_window,
+                        "ego's status completed at " + seconds_text(done.stamp));
+}
+
+Verdict releases_on_staleness(Counterpart& kit) {
+  if (auto end = grant_to_ego(kit)) return *end;
+  kit.fake(VehicleId(kit_ego)).publishing = false;
+  const Time stopped = kit.now();
+  return released_after(kit, stopped, stopped + kit.params().state_freshness + kit.params().feedback_window,
+                        "ego's states stopped at " + seconds_text(stopped));
 }
 
 Verdict keeps_publishing_state(Counterpart& kit) {

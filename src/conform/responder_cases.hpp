@@ -13,6 +13,10 @@ Verdict answers_within_window(Counterpart& kit);
 Verdict duplicate_same_answer(Counterpart& kit);
 Verdict ignores_other_addressee(Counterpart& kit);
 Verdict refuses_bad_fields(Counterpart& kit);
+Verdict refuses_other_lane(Counterpart& kit);
+Verdict busy_while_granted(Counterpart& kit);
+Verdict releases_on_status(Counterpart& kit);
+Verdict releases_on_staleness(Counterpart& kit);
 Verdict keeps_publishing_state(Counterpart& kit);
 Verdict keeps_out_of_granted_area(Counterpart& kit);
 

@@ -57,7 +57,7 @@ std::optional<std::string> scene_text(std::string_view name, const VehicleId& pe
     s << head(name, options) << "# The IUT is f2; the kit's ego asks it for its negotiable area.\n"
       << vehicle(peer, 2, 0.0, driving) << vehicle(kit_ego, 1, ego, merging_now)
       << vehicle(kit_l2, 2, ego + p.vehicle_length_m + l2_clearance_m, driving)
-      << vehicle(kit_other, 2, -other_behind_m, driving);
+      << vehicle(kit_other, 2, -other_behind_m, driving) << vehicle(kit_rival, 3, ego, merging_now);
     return s.str();
   }
   if (name == "merging" || name == "merging-rival") {

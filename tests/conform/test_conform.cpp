@@ -149,7 +149,7 @@ TEST(Catalogue, NamesAreUniqueStartWithTheRoleAndHaveAScene) {
     EXPECT_NE(std::find(scenes.begin(), scenes.end(), c.scene), scenes.end()) << c.name;
     EXPECT_FALSE(c.description.empty());
   }
-  EXPECT_GE(catalogue().size(), 11u);
+  EXPECT_GE(catalogue().size(), 16u);
 }
 
 TEST(Catalogue, PatternsAreGlobsOrWholeNameRegexes) {
@@ -250,6 +250,31 @@ TEST(AgainstFaults, AFrozenResponderStopsItsStateStream) {
 TEST(AgainstFaults, AResponderThatAcceleratesAfterConsent) {
   expect_failure(play("responder.keeps_out_of_granted_area", fault(FaultKind::accelerate_after_consent)),
                  "VehicleState.accel_mps2");
+}
+
+// A human-like responder reads no lanes: its silent consent (p = 1) grants the area to a request for the lane the
+// requester is in, which an automated responder must not (docs/protocol.md 3.8); the case sees the grant.
+TEST(AgainstFaults, AGrantForAMisfitRequestIsSeenInTheStance) {
+  expect_failure(play("responder.refuses_other_lane", {},
+                      [](VehicleSetup& s) {
+                        s.responder = ResponderKind::human;
+                        s.consent_probability = 1.0;
+                      }),
+                 "VehicleState.grant_to");
+}
+
+// A responder that answers each request twice, the second time the opposite way, consents to the second requester
+// while the first holds the grant.
+TEST(AgainstFaults, AContradictoryResponderConsentsWhileBusy) {
+  expect_failure(play("responder.busy_while_granted", fault(FaultKind::contradictory_answers)),
+                 "no consent to vb's request 1 while ego holds the grant");
+}
+
+// A responder whose states stop after it showed the grant cannot show the release.
+TEST(AgainstFaults, AFrozenResponderShowsNoRelease) {
+  FaultSetup f = fault(FaultKind::freeze);
+  f.start_after = std::chrono::milliseconds{800};
+  expect_failure(play("responder.releases_on_staleness", f), "grant_to ego in the newest state");
 }
 
 // The kit judges a negotiation with the product's requester rules (RequesterSession): a responder that answers by

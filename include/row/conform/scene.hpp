@@ -40,6 +40,7 @@ inline constexpr std::string_view kit_ego = "ego";
 inline constexpr std::string_view kit_f2 = "f2";
 inline constexpr std::string_view kit_l2 = "l2";
 inline constexpr std::string_view kit_other = "f9";  ///< responder scene: the addressee of a request not for the IUT
-inline constexpr std::string_view kit_rival = "vb";  ///< merging-rival scene: the earlier merger
+/// merging-rival scene: the earlier merger; responder scene: a second requester, in lane 3 beside the ego
+inline constexpr std::string_view kit_rival = "vb";
 
 }  // namespace row::conform
