@@ -3,6 +3,7 @@
 #include <fastrtps/utils/IPLocator.h>
 #include <unistd.h>
 
+#include <fastrtps/xmlparser/XMLProfileManager.h>
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
@@ -93,11 +94,27 @@ std::optional<std::uint32_t> multicast_port(const eprosima::fastrtps::rtps::Port
   return static_cast<std::uint32_t>(domain_base + p.offsetd0);
 }
 
+/// @brief Turns Fast DDS's intraprocess delivery off, process-wide, after any profile (which may set it) loaded:
+/// participants of one process then talk over UDP on 127.0.0.1 as participants of two processes do. With it on
+/// (the vendor's default), a reliable reader in one participant of a process sometimes never received a
+/// transient-local writer's samples from another participant of the same process, on a loaded host (the vendor's
+/// race; docs/testing.md, sixth hunt).
+void intraprocess_off() {
+  namespace xml = eprosima::fastrtps::xmlparser;
+  static std::mutex mutex;
+  const std::lock_guard<std::mutex> lock(mutex);
+  auto settings = xml::XMLProfileManager::library_settings();
+  if (settings.intraprocess_delivery == eprosima::fastrtps::INTRAPROCESS_OFF) return;
+  settings.intraprocess_delivery = eprosima::fastrtps::INTRAPROCESS_OFF;
+  xml::XMLProfileManager::library_settings(settings);
+}
+
 }  // namespace
 
 std::variant<dds::DomainParticipantQos, Error> participant_qos(const BackendConfig& config) {
   auto loaded = load_profile(config);
   if (std::holds_alternative<Error>(loaded)) return loaded;
+  intraprocess_off();
   auto& qos = std::get<dds::DomainParticipantQos>(loaded);
   qos.name(config.participant_name.empty() ? std::string{"row"} : config.participant_name);
 
