@@ -15,16 +15,7 @@ namespace {
 
 using namespace steps;
 
-/// The IUT's responses to request `id` of the kit's ego (responses claiming another sender are left out).
-std::vector<std::pair<Time, MergeResponse>> answers_from_peer(const Counterpart& kit, RequestId id) {
-  std::vector<std::pair<Time, MergeResponse>> out;
-  for (auto& a : responses_to(kit, id)) {
-    if (a.second.from == kit.peer()) out.push_back(a);
-  }
-  return out;
-}
-
-/// The IUT's responses to request `id` of kit vehicle `from`.
+/// The IUT's responses to request `id` of kit vehicle `from` (responses claiming another sender are left out).
 std::vector<std::pair<Time, MergeResponse>> answers_from_peer(const Counterpart& kit, const VehicleId& from,
                                                               RequestId id) {
   std::vector<std::pair<Time, MergeResponse>> out;
@@ -32,6 +23,11 @@ std::vector<std::pair<Time, MergeResponse>> answers_from_peer(const Counterpart&
     if (a.second.from == kit.peer()) out.push_back(a);
   }
   return out;
+}
+
+/// The IUT's responses to request `id` of the kit's ego.
+std::vector<std::pair<Time, MergeResponse>> answers_from_peer(const Counterpart& kit, RequestId id) {
+  return answers_from_peer(kit, VehicleId(kit_ego), id);
 }
 
 /// The first state of the IUT that arrived after `from` and for which `pick` holds.
@@ -263,10 +259,10 @@ Verdict refuses_other_lane(Counterpart& kit) {
       answers += (answers.empty() ? "" : ", ") + answer_text(r);
     }
   }
-  for (const auto& [at, s] : kit.peer_states()) {
-    if (at < from || s.grant_to != VehicleId(kit_ego)) continue;
-    return fail("VehicleState", "grant_to", "no grant to " + std::string(kit_ego) + " for a misfit request",
-                "grant_to " + s.grant_to + " for request " + std::to_string(s.grant_request), at);
+  const VehicleId ego(kit_ego);
+  if (const auto granted = peer_state_after(kit, from, [&](const VehicleState& s) { return s.grant_to == ego; })) {
+    return fail("VehicleState", "grant_to", "no grant to ego for a misfit request",
+                "grant_to ego for request " + std::to_string(granted->second.grant_request), granted->first);
   }
   return pass("neither request got a consent or a grant (" + (answers.empty() ? "no answer" : answers) + ")");
 }

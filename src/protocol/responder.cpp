@@ -52,10 +52,6 @@ Answer ProbabilisticResponder::answer(const MergeRequest& r, const ResponderCont
   return willing && request_fits_lanes(r, c) && request_is_safe(c) ? Answer::consent : Answer::reject;
 }
 
-RejectReason ProbabilisticResponder::reject_reason(const MergeRequest& r, const ResponderContext& c) const {
-  return ResponderPolicy::reject_reason(r, c);
-}
-
 Answer HumanLikeResponder::answer(const MergeRequest&, const ResponderContext&, Rng& rng) {
   return rng.bernoulli(p_) ? Answer::silent_consent : Answer::silent_reject;
 }

@@ -223,6 +223,14 @@ void expect_failure(const Verdict& v, const std::string& text) {
   EXPECT_NE(v.line().find(text), std::string::npos) << v.line();
 }
 
+/// The IUT's setup change that makes it a human-like responder consenting with probability `p`.
+std::function<void(VehicleSetup&)> human_responder(double p) {
+  return [p](VehicleSetup& s) {
+    s.responder = ResponderKind::human;
+    s.consent_probability = p;
+  };
+}
+
 TEST(AgainstFaults, LateAnswersMissTheWindow) {
   expect_failure(play("responder.answers_within_window", fault(FaultKind::late_answers)), "MergeResponse.sent_at_ns");
 }
@@ -255,12 +263,7 @@ TEST(AgainstFaults, AResponderThatAcceleratesAfterConsent) {
 // A human-like responder reads no lanes: its silent consent (p = 1) grants the area to a request for the lane the
 // requester is in, which an automated responder must not (docs/protocol.md 3.8); the case sees the grant.
 TEST(AgainstFaults, AGrantForAMisfitRequestIsSeenInTheStance) {
-  expect_failure(play("responder.refuses_other_lane", {},
-                      [](VehicleSetup& s) {
-                        s.responder = ResponderKind::human;
-                        s.consent_probability = 1.0;
-                      }),
-                 "VehicleState.grant_to");
+  expect_failure(play("responder.refuses_other_lane", {}, human_responder(1.0)), "VehicleState.grant_to");
 }
 
 // A responder that answers each request twice, the second time the opposite way, consents to the second requester
@@ -281,10 +284,7 @@ TEST(AgainstFaults, AFrozenResponderShowsNoRelease) {
 // accelerating (a human-like responder's silent reject) granted nothing, even though it is silent and its
 // acceleration ends with the window: the case cannot judge, and says so.
 TEST(AgainstFaults, ASilentRejectByAccelerationGrantsNothing) {
-  const Verdict v = play("responder.keeps_out_of_granted_area", {}, [](VehicleSetup& s) {
-    s.responder = ResponderKind::human;
-    s.consent_probability = 0.0;
-  });
+  const Verdict v = play("responder.keeps_out_of_granted_area", {}, human_responder(0.0));
   std::cout << v.line() << '\n';
   EXPECT_EQ(v.outcome, Outcome::inconclusive) << v.line();
   EXPECT_NE(v.line().find("ended rejected"), std::string::npos) << v.line();

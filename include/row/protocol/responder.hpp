@@ -68,7 +68,6 @@ class ProbabilisticResponder final : public ResponderPolicy {
  public:
   explicit ProbabilisticResponder(double consent_probability) : p_(consent_probability) {}
   Answer answer(const MergeRequest& request, const ResponderContext& context, Rng& rng) override;
-  RejectReason reject_reason(const MergeRequest& request, const ResponderContext& context) const override;
   const char* name() const noexcept override { return "probabilistic"; }
   double consent_probability() const noexcept { return p_; }
 
