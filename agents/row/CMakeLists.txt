@@ -18,7 +18,8 @@ target_link_libraries(row_hosts PUBLIC row::scenario PRIVATE row_hosts_proto row
 row_set_warnings(row_hosts)
 
 add_executable(row main.cpp cmd_areas.cpp cmd_simulate.cpp cmd_scenario.cpp cmd_vehicle.cpp cmd_fleet.cpp cmd_trace.cpp
-  plan_options.cpp option_checks.cpp fleet_run.cpp children.cpp signals.cpp cmd_security.cpp cmd_experiment.cpp cmd_conform.cpp)
+  plan_options.cpp option_checks.cpp fleet_run.cpp children.cpp signals.cpp cmd_security.cpp cmd_experiment.cpp cmd_calibrate.cpp
+  cmd_conform.cpp)
 target_link_libraries(row PRIVATE row_hosts row::fleet row::sim row::transport row::trace row::experiment row::conform row::security row::io CLI11::CLI11 nlohmann_json::nlohmann_json)
 row_set_warnings(row)
 if(ROW_WITH_FASTDDS)

@@ -21,6 +21,7 @@
 #include "option_checks.hpp"
 #include "row/experiment/failure.hpp"
 #include "row/experiment/lane_change.hpp"
+#include "row/experiment/plots.hpp"
 #include "row/experiment/report.hpp"
 #include "row/experiment/trial_scenario.hpp"
 #include "row/io/input_file.hpp"
@@ -250,11 +251,12 @@ bool run_table2(const Options& o) {
   const double wall = since(started);
   const auto rows = ex::table2_rows(results);
   const fs::path dir(o.out);
-  const bool ok = write_file(dir / "table2.csv", ex::to_csv(rows));
+  bool ok = write_file(dir / "table2.csv", ex::to_csv(rows));
   std::printf(
       "ran %zu failure trials in %.1f s wall\n\nTable 2 (shares of the trials that merged; no_merge: the "
       "ego never started a move within the cap, not in the shares)\n%s\nwrote:\n  %s\n",
       results.outcomes.size(), wall, ex::table2_text(rows).c_str(), (dir / "table2.csv").string().c_str());
+  ok = plot(dir, "table2", ex::table2_plot_script(rows, (dir / "table2.png").string())) && ok;
   return ok;
 }
 
@@ -470,7 +472,8 @@ void add_run_options(CLI::App& cmd, Options& o, bool fig9, bool fig10, bool loss
   }
 }
 
-/// `row experiment plot`: fig9.png and fig10.png drawn again from the CSV files in `in`. @return the exit code.
+/// `row experiment plot`: fig9.png, fig10.png and table2.png drawn again from the CSV files in `in`. @return the exit
+/// code.
 int replot_figures(const std::string& in) {
   const fs::path dir(in);
   bool ok = true, any = false;
@@ -486,7 +489,13 @@ int replot_figures(const std::string& in) {
     ok = std::holds_alternative<std::vector<ex::Fig10Row>>(parsed) &&
          plot(dir, "fig10", ex::fig10_plot_script(std::get<0>(parsed), (dir / "fig10.png").string())) && ok;
   }
-  if (!any) std::cerr << "row experiment: neither fig9.csv nor fig10.csv in " << dir.string() << '\n';
+  if (auto text = read_file(dir / "table2.csv")) {
+    any = true;
+    auto parsed = ex::parse_table2_csv(*text);
+    ok = std::holds_alternative<std::vector<ex::Table2Row>>(parsed) &&
+         plot(dir, "table2", ex::table2_plot_script(std::get<0>(parsed), (dir / "table2.png").string())) && ok;
+  }
+  if (!any) std::cerr << "row experiment: none of fig9.csv, fig10.csv, table2.csv in " << dir.string() << '\n';
   return ok && any ? exit_ok : exit_failed;
 }
 
@@ -551,6 +560,8 @@ void add_experiment(CLI::App& app, Context& context) {
   add_run_options(*failures, runs->failures, false, false, true);
   failures->callback([runs, &context] { context.exit_code = run_failure_experiments(runs->failures, true); });
 
+  add_calibrate(*cmd, context);
+
   auto in = std::make_shared<std::string>("out/experiment");
   CLI::App* compare = cmd->add_subcommand(
       "compare", "The paper's claims beside the numbers in DIR/fig9.csv, fig10.csv, table2.csv: DIR/comparison.md");
@@ -561,7 +572,8 @@ void add_experiment(CLI::App& app, Context& context) {
   });
 
   auto plot_in = std::make_shared<std::string>("out/experiment");
-  CLI::App* replot = cmd->add_subcommand("plot", "Draw DIR/fig9.png and DIR/fig10.png again from the CSV files in DIR");
+  CLI::App* replot =
+      cmd->add_subcommand("plot", "Draw DIR/fig9.png, fig10.png and table2.png again from the CSV files in DIR");
   replot->add_option("--in", *plot_in, "directory of row experiment's CSV files")->capture_default_str();
   replot->callback([plot_in, &context] { context.exit_code = replot_figures(*plot_in); });
 

@@ -17,6 +17,8 @@ void add_scenario(CLI::App& app, Context& context);
 void add_trace(CLI::App& app, Context& context);
 void add_security(CLI::App& app, Context& context);
 void add_experiment(CLI::App& app, Context& context);
+/// `row experiment calibrate`, registered by add_experiment on its subcommand.
+void add_calibrate(CLI::App& experiment, Context& context);
 void add_conform(CLI::App& app, Context& context);
 void add_bench(CLI::App& app, Context& context);
 

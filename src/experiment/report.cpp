@@ -1,5 +1,7 @@
 #include "row/experiment/report.hpp"
 
+#include "report_text.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -10,18 +12,9 @@
 namespace row::experiment {
 namespace {
 
-std::string strategy_name(const StrategyArm& a) { return a.strategy == StrategyKind::rss ? "rss" : "new"; }
+using text::fmt;
 
-// A number with `decimals` fixed decimals, or in %g form for decimals < 0.
-std::string fmt(int decimals, double x) {
-  char buf[64];
-  if (decimals < 0) {
-    std::snprintf(buf, sizeof buf, "%g", x);
-  } else {
-    std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
-  }
-  return buf;
-}
+std::string strategy_name(const StrategyArm& a) { return a.strategy == StrategyKind::rss ? "rss" : "new"; }
 
 std::vector<std::string> split(const std::string& line, char sep) {
   std::vector<std::string> out;
@@ -60,49 +53,6 @@ std::variant<std::vector<Row>, std::string> parse_csv(const std::string& text, c
     rows.push_back(r);
   }
   return rows;
-}
-
-std::string arm_title(const std::string& strategy, double p) {
-  return strategy == "rss" ? std::string("RSS") : "new strategy, consent p = " + fmt(-1, p);
-}
-
-// Rows grouped by arm in first-seen order: RSS first, then the new strategy by consent probability.
-template <class Row>
-std::vector<std::pair<std::string, std::vector<Row>>> by_arm(const std::vector<Row>& rows) {
-  std::vector<std::pair<std::string, std::vector<Row>>> out;
-  for (const auto& r : rows) {
-    const std::string key = arm_title(r.strategy, r.consent_probability);
-    auto it = std::find_if(out.begin(), out.end(), [&](const auto& g) { return g.first == key; });
-    if (it == out.end()) {
-      out.push_back({key, {}});
-      it = out.end() - 1;
-    }
-    it->second.push_back(r);
-  }
-  return out;
-}
-
-// A gnuplot single-quoted string.
-std::string quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
-
-std::string terminal(int width, int height) {
-  std::ostringstream os;
-  os << "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
-     << "  set terminal pngcairo size " << width << "," << height << " noenhanced font 'Sans,13'\n"
-     << "} else {\n"
-     << "  set terminal png size " << width << "," << height << " noenhanced\n"
-     << "}\n";
-  return os.str();
-}
-
-// Line styles: RSS black, the new strategy from red (p = 0) to blue (p = 1).
-const char* arm_colour(std::size_t i) {
-  static const char* colours[] = {"#000000", "#d7301f", "#fc8d59", "#7fbf7b", "#1b7837", "#2166ac", "#762a83"};
-  return colours[std::min<std::size_t>(i, 6)];
 }
 
 }  // namespace
@@ -181,115 +131,44 @@ std::variant<std::vector<Fig10Row>, std::string> parse_fig10_csv(const std::stri
   });
 }
 
-std::string fig9_plot_script(const std::vector<Fig9Row>& rows, const std::string& png_path) {
-  std::ostringstream os;
-  const auto arms = by_arm(rows);
-  const std::size_t trials = rows.empty() ? 0 : rows.front().trials;
-  os << "# Fig 9 (row experiment fig9): mean time cost of a discretionary lane change against target-lane flow.\n"
-     << terminal(1400, 900) << "set output " << quoted(png_path) << "\n"
-     << "set title "
-     << quoted("Fig 9: mean time cost of a discretionary lane change (" + std::to_string(trials) +
-               " trials per point, bars: 95% confidence interval)")
-     << "\nset xlabel 'target-lane flow (veh/h)'\nset ylabel 'mean time cost (s)'\n"
-     << "set grid\nset key top left box opaque\nset yrange [0:*]\nset xtics 200\n"
-     << "set object 1 rect from graph 0, first 0 to graph 1, first 60 behind fc rgb '#e5f5e0' fs solid noborder\n"
-     << "set object 2 rect from graph 0, first 60 to graph 1, first 120 behind fc rgb '#fff7bc' fs solid noborder\n"
-     << "set object 3 rect from graph 0, first 120 to graph 1, graph 1 behind fc rgb '#fde0dd' fs solid noborder\n"
-     << "set rmargin 13\n"
-     << "set label 1 'under 1 min' at graph 1.01, first 30 left front\n"
-     << "set label 2 '1-2 min' at graph 1.01, first 90 left front\n"
-     << "set label 3 'over 2 min' at graph 1.01, first 150 left front\n";
-  for (std::size_t i = 0; i < arms.size(); ++i) {
-    os << "$arm" << i << " << EOD\n";
-    for (const auto& r : arms[i].second) {
-      os << fmt(-1, r.flow_veh_h) << ' ' << fmt(3, r.mean_time_s) << ' ' << fmt(3, r.ci95_s) << '\n';
-    }
-    os << "EOD\n";
+RssCrossing rss_crossing(const std::vector<Fig9Row>& fig9) {
+  RssCrossing c;
+  for (const auto& r : fig9) {
+    if (r.strategy == "rss") c.rss.push_back(r);
   }
-  os << "plot ";
-  for (std::size_t i = 0; i < arms.size(); ++i) {
-    if (i > 0) os << ", \\\n     ";
-    os << "$arm" << i << " using 1:2:3 with yerrorlines lw 2 pt 7 ps 0.8 lc rgb '" << arm_colour(i) << "' title "
-       << quoted(arms[i].first);
+  std::sort(c.rss.begin(), c.rss.end(), [](const Fig9Row& a, const Fig9Row& b) { return a.flow_veh_h < b.flow_veh_h; });
+  c.first_above = c.rss.size();
+  for (std::size_t i = c.rss.size(); i-- > 0;) {
+    if (!(c.rss[i].mean_time_s > c.level_s)) break;
+    c.first_above = i;
   }
-  os << "\n";
-  return os.str();
-}
-
-std::string fig10_plot_script(const std::vector<Fig10Row>& rows, const std::string& png_path) {
-  std::ostringstream os;
-  std::vector<double> flows;
-  for (const auto& r : rows) {
-    if (std::find(flows.begin(), flows.end(), r.flow_veh_h) == flows.end()) flows.push_back(r.flow_veh_h);
-  }
-  const std::size_t trials = rows.empty() ? 0 : rows.front().trials;
-  os << "# Fig 10 (row experiment fig10): share of lane changes completed within a time budget.\n"
-     << terminal(static_cast<int>(std::max<std::size_t>(flows.size(), 1) * 800), 850) << "set output "
-     << quoted(png_path) << "\n"
-     << "set multiplot layout 1," << std::max<std::size_t>(flows.size(), 1) << " title "
-     << quoted("Fig 10: success rate of lane changes within a time budget (" + std::to_string(trials) +
-               " trials per point)")
-     << "\nset xlabel 'time budget (s)'\nset ylabel 'lane changes completed within the budget (%)'\n"
-     << "set grid\nset yrange [0:105]\nset key below horizontal maxcols 3 box\n";
-  for (std::size_t k = 0; k < flows.size(); ++k) {
-    std::vector<Fig10Row> panel;
-    for (const auto& r : rows) {
-      if (r.flow_veh_h == flows[k]) panel.push_back(r);
-    }
-    const auto arms = by_arm(panel);
-    for (std::size_t i = 0; i < arms.size(); ++i) {
-      os << "$p" << k << "arm" << i << " << EOD\n";
-      for (const auto& r : arms[i].second) {
-        os << fmt(-1, r.budget_s) << ' ' << fmt(3, 100.0 * r.success_rate) << '\n';
-      }
-      os << "EOD\n";
-    }
-    os << "set title "
-       << quoted(std::string(1, static_cast<char>('a' + k)) + ") target-lane flow " + fmt(-1, flows[k]) + " veh/h")
-       << "\nplot ";
-    for (std::size_t i = 0; i < arms.size(); ++i) {
-      if (i > 0) os << ", \\\n     ";
-      os << "$p" << k << "arm" << i << " using 1:2 with linespoints lw 2 pt 7 lc rgb '" << arm_colour(i) << "' title "
-         << quoted(arms[i].first);
-    }
-    os << "\n";
-  }
-  os << "unset multiplot\n";
-  return os.str();
+  if (c.first_above == 0 || c.first_above == c.rss.size()) return c;
+  const Fig9Row& a = c.rss[c.first_above - 1];
+  const Fig9Row& b = c.rss[c.first_above];
+  c.flow_veh_h =
+      a.flow_veh_h + (c.level_s - a.mean_time_s) * (b.flow_veh_h - a.flow_veh_h) / (b.mean_time_s - a.mean_time_s);
+  return c;
 }
 
 // Row 1 of the comparison (Fig 9): RSS above 2 min for flows above about 1160 veh/h.
 static void rss_row(std::ostringstream& os, const std::vector<Fig9Row>& fig9) {
-  std::vector<Fig9Row> rss;
-  for (const auto& r : fig9) {
-    if (r.strategy == "rss") rss.push_back(r);
-  }
-  std::sort(rss.begin(), rss.end(), [](const Fig9Row& a, const Fig9Row& b) { return a.flow_veh_h < b.flow_veh_h; });
+  const RssCrossing c = rss_crossing(fig9);
+  const auto& rss = c.rss;
   std::string ours = "no RSS rows";
   bool agrees = false;
   if (!rss.empty()) {
-    // The flow from which the mean stays above 120 s, interpolated linearly between grid flows.
-    std::size_t first = rss.size();
-    for (std::size_t i = rss.size(); i-- > 0;) {
-      if (rss[i].mean_time_s > 120.0) {
-        first = i;
-      } else {
-        break;
-      }
-    }
-    if (first == rss.size()) {
+    if (c.first_above == rss.size()) {
       ours = "the RSS mean stays at or below 120 s up to " + fmt(-1, rss.back().flow_veh_h) + " veh/h (" +
              fmt(1, rss.back().mean_time_s) + " s there)";
-    } else if (first == 0) {
+    } else if (c.first_above == 0) {
       ours = "the RSS mean is above 120 s already at " + fmt(-1, rss.front().flow_veh_h) + " veh/h";
     } else {
-      const Fig9Row& a = rss[first - 1];
-      const Fig9Row& b = rss[first];
-      const double cross =
-          a.flow_veh_h + (120.0 - a.mean_time_s) * (b.flow_veh_h - a.flow_veh_h) / (b.mean_time_s - a.mean_time_s);
-      ours = "the RSS mean passes 120 s at about " + fmt(0, cross) + " veh/h (" + fmt(1, a.mean_time_s) + " s at " +
-             fmt(-1, a.flow_veh_h) + ", " + fmt(1, b.mean_time_s) + " s at " + fmt(-1, b.flow_veh_h) + " veh/h)";
-      agrees = std::abs(cross - 1160.0) <= 100.0;
+      const Fig9Row& a = rss[c.first_above - 1];
+      const Fig9Row& b = rss[c.first_above];
+      ours = "the RSS mean passes 120 s at about " + fmt(0, *c.flow_veh_h) + " veh/h (" + fmt(1, a.mean_time_s) +
+             " s at " + fmt(-1, a.flow_veh_h) + ", " + fmt(1, b.mean_time_s) + " s at " + fmt(-1, b.flow_veh_h) +
+             " veh/h)";
+      agrees = std::abs(*c.flow_veh_h - paper_rss_crossing_veh_h) <= 100.0;
     }
     ours += "; " + fmt(1, rss.back().mean_time_s) + " s at " + fmt(-1, rss.back().flow_veh_h) +
             " veh/h, capped share " + fmt(1, 100.0 * rss.back().capped_share) + " %";
@@ -398,7 +277,7 @@ std::string comparison_markdown(const std::vector<Fig9Row>& fig9, const std::vec
     const double s1 = 100.0 * it->state1_share, s2 = 100.0 * it->state2_share, s3 = 100.0 * it->state3_share;
     const std::size_t merged = it->trials - it->no_merge;
     const bool agrees = std::abs(s1 - cell.state1_pct) <= 5.0 && std::abs(s2 - cell.state2_pct) <= 5.0 &&
-                        std::abs(s3 - cell.state3_pct) <= 0.5 && merged > 0;
+                        std::abs(s3 - cell.state3_pct) <= 0.1 && merged > 0;
     os << "| Table 2, " << title << " | State 1 " << fmt(2, s1) << " %, State 2 " << fmt(2, s2) << " %, State 3 "
        << fmt(2, s3) << " % (of " << merged << " trials that merged; " << it->no_merge << " of " << it->trials
        << " never started a move) | " << (agrees ? "yes (within 5 points)" : "no") << " |\n";
@@ -472,7 +351,7 @@ std::string to_csv(const std::vector<LossRow>& rows) {
 std::variant<std::vector<LossRow>, std::string> parse_loss_csv(const std::string& text) {
   return parse_csv<LossRow>(text, loss_header, 12, [](const std::vector<std::string>& f, LossRow& r) {
     double n[8] = {};  // trials, collisions, then the six counts
-    const int at[8] = {2, 4, 6, 7, 8, 9, 10, 11};
+    const std::size_t at[8] = {2, 4, 6, 7, 8, 9, 10, 11};
     bool ok = to_number(f[1], r.loss) && to_number(f[3], r.completed_share) && to_number(f[5], r.mean_time_s);
     for (int i = 0; i < 8; ++i) ok = ok && to_number(f[at[i]], n[i]) && n[i] >= 0.0;
     std::size_t* counts[8] = {&r.trials,     &r.collisions, &r.requests,     &r.acquiesced,

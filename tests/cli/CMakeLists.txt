@@ -63,6 +63,10 @@ row_cli_usage(trial_index_negative "--index: '-1' is not an integer" experiment 
 row_cli_usage(trial_seed_oversize "--seed: '99999999999999999999' is not an integer" experiment trial --seed 99999999999999999999)
 row_cli_usage(trial_scenario_flow_nan "--flow: ${_nan}" experiment trial-scenario --flow nan)
 row_cli_usage(failure_trial_cap_inf "--cap: ${_inf}" experiment failure-trial --cap inf)
+row_cli_usage(calibrate_target_nan "--target: ${_nan}" experiment calibrate --target nan)
+row_cli_usage(calibrate_trials_few "--trials: '5' is not in" experiment calibrate --trials 5)
+row_cli_usage(calibrate_tolerance_zero "--tolerance: '0' is not in" experiment calibrate --tolerance 0)
+row_cli_usage(calibrate_hi_inf "--hi: ${_inf}" experiment calibrate --hi inf)
 # row fleet: bounds are durations in (0, 86400] s, checked before any vehicle is started
 set(_bound "is not a duration in \\(0, 86400\\] s")
 row_cli_usage(fleet_step_bound_nan "--step-bound: 'nan' is not a finite decimal number of seconds" fleet --vendor inproc --step-bound nan)
@@ -126,6 +130,20 @@ foreach(_bad "fig9|--flows|200:1600:1e-9=--flows 200:1600:1e-9: 1\\.4e\\+12 poin
     -DBAD=unused -DDIR=${CMAKE_CURRENT_BINARY_DIR} "-DARGS=experiment|${_args}|--trials|1|--out|${CMAKE_CURRENT_BINARY_DIR}/refused-experiment"
     -DCODE=2 "-DREASON=^row experiment: ${_reason} \\(from:to:step or a,b,c\\)\n$" -P ${_check_bad})
   set_tests_properties(cli.experiment_refuses_${_id} PROPERTIES LABELS core TIMEOUT 60)
+endforeach()
+# row experiment calibrate: a bracket that is empty or reaches v_max is refused in one line, exit 2, before any trial.
+foreach(_bad "--lo|8|--hi|8=--lo must be below --hi"
+             "--hi|30=parameter drop_back_speed_delta_mps = 30: must lie in \\[0, v_max\\)")
+  string(FIND "${_bad}" "=" _eq)
+  string(SUBSTRING "${_bad}" 0 ${_eq} _args)
+  math(EXPR _eq "${_eq} + 1")
+  string(SUBSTRING "${_bad}" ${_eq} -1 _reason)
+  string(MAKE_C_IDENTIFIER "${_args}" _id)
+  add_test(NAME cli.calibrate_refuses_${_id} COMMAND ${CMAKE_COMMAND} -DROW=$<TARGET_FILE:row> -DCASE=path
+    -DBAD=unused -DDIR=${CMAKE_CURRENT_BINARY_DIR}
+    "-DARGS=experiment|calibrate|${_args}|--out|${CMAKE_CURRENT_BINARY_DIR}/refused-calibrate"
+    -DCODE=2 "-DREASON=^row experiment calibrate: ${_reason}\n$" -P ${_check_bad})
+  set_tests_properties(cli.calibrate_refuses_${_id} PROPERTIES LABELS core TIMEOUT 60)
 endforeach()
 # The default trace name of `row fleet` keeps the trace in the working folder whatever the scenario's name holds.
 add_test(NAME cli.fleet_trace_name_stays_here COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/trace_name.sh $<TARGET_FILE:row>)

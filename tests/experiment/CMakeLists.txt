@@ -1,6 +1,8 @@
 # The experiments: runner and statistics (unit), determinism across thread counts, and a sample of Fig 9 trials
 # run as fleets of processes over Cyclone DDS against their in-process outcomes.
 row_add_test(test_experiment test_experiment.cpp LIBS row::experiment)
+row_add_test(test_calibration test_calibration.cpp LIBS row::experiment)
+row_add_test(test_plots test_plots.cpp LIBS row::experiment)
 
 add_test(NAME experiment.same_csv_any_threads
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/same_csv.sh $<TARGET_FILE:row> ${CMAKE_COMMAND})

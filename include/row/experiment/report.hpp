@@ -4,6 +4,7 @@
 /// comparison with the paper can be made again from the files), the gnuplot scripts, and the side-by-side table of
 /// the paper's claims and this project's numbers. Pure: text in, text out; the caller writes files, runs gnuplot.
 
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -53,15 +54,25 @@ std::string to_csv(const std::vector<Fig10Row>& rows);
 std::variant<std::vector<Fig9Row>, std::string> parse_fig9_csv(const std::string& text);
 std::variant<std::vector<Fig10Row>, std::string> parse_fig10_csv(const std::string& text);
 
-/// @return a gnuplot script (data inline) that draws Fig 9 into `png_path`: mean time cost with its 95 % interval
-/// against flow, one line per arm, the 1 min and 2 min levels shaded as in the paper.
-std::string fig9_plot_script(const std::vector<Fig9Row>& rows, const std::string& png_path);
-/// @return a gnuplot script that draws Fig 10 into `png_path`: success rate against budget, one panel per flow.
-std::string fig10_plot_script(const std::vector<Fig10Row>& rows, const std::string& png_path);
+/// Section 5: "When lambda > 1160 veh/h, the time cost [of RSS] of more than 2 minutes becomes unbearable".
+inline constexpr double paper_rss_crossing_veh_h = 1160.0;
+
+/// Where the RSS mean time cost of Fig 9 passes a level (2 min) for good.
+struct RssCrossing {
+  double level_s = 120.0;
+  std::vector<Fig9Row> rss;  ///< the RSS rows, by flow
+  /// The first row from which every mean is above the level; rss.size() when the last is not, 0 when all are.
+  std::size_t first_above = 0;
+  /// The flow where the mean passes the level, linear between rss[first_above - 1] and rss[first_above];
+  /// std::nullopt when first_above is 0 or rss.size().
+  std::optional<double> flow_veh_h;
+};
+/// @return the crossing of the RSS rows of `fig9` at 120 s.
+RssCrossing rss_crossing(const std::vector<Fig9Row>& fig9);
 
 /// @brief The paper's claims of Section 5 and Table 2 beside this project's numbers, as a Markdown table.
 /// Table 2's rows say "not run" when `table2` has no row for them. A Table 2 cell agrees when State 1 and State 2
-/// are within 5 percentage points of the paper's and State 3 within 0.5 points.
+/// are within 5 percentage points of the paper's and State 3 within 0.1 points.
 std::string comparison_markdown(const std::vector<Fig9Row>& fig9, const std::vector<Fig10Row>& fig10,
                                 const std::vector<Table2Row>& table2 = {});
 
