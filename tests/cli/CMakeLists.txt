@@ -112,6 +112,18 @@ foreach(c traversal duplicate openssl scenario not_empty)
   add_test(NAME cli.security_init.${c} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/security_init.sh $<TARGET_FILE:row> ${c})
   set_tests_properties(cli.security_init.${c} PROPERTIES LABELS core TIMEOUT 120)
 endforeach()
+# row_cli_split_case("ARGS=REASON"): sets _args (the part before the first '='), _reason (after it) and _id (ARGS
+# as a C identifier) in the caller's scope.
+function(row_cli_split_case case)
+  string(FIND "${case}" "=" eq)
+  string(SUBSTRING "${case}" 0 ${eq} args)
+  math(EXPR eq "${eq} + 1")
+  string(SUBSTRING "${case}" ${eq} -1 reason)
+  string(MAKE_C_IDENTIFIER "${args}" id)
+  set(_args "${args}" PARENT_SCOPE)
+  set(_reason "${reason}" PARENT_SCOPE)
+  set(_id "${id}" PARENT_SCOPE)
+endfunction()
 # Ranges of row experiment (--flows, --budgets, --losses): every component finite, a positive step, at most 1000
 # points; refused in one line, exit 2, before any trial runs (a bound on the run itself: 1e-9 steps once hung).
 set(_check_bad ${PROJECT_SOURCE_DIR}/tests/trace/check_bad_file.cmake)
@@ -121,11 +133,7 @@ foreach(_bad "fig9|--flows|200:1600:1e-9=--flows 200:1600:1e-9: 1\\.4e\\+12 poin
              "fig9|--flows|1600:200:100=--flows 1600:200:100: from:to:step needs to >= from"
              "fig10|--budgets|1:1e300:1=--budgets 1:1e300:1: 1e\\+300 points, more than 1000"
              "failures|--losses|0:1:1e-300=--losses 0:1:1e-300: 1e\\+300 points, more than 1000")
-  string(FIND "${_bad}" "=" _eq)
-  string(SUBSTRING "${_bad}" 0 ${_eq} _args)
-  math(EXPR _eq "${_eq} + 1")
-  string(SUBSTRING "${_bad}" ${_eq} -1 _reason)
-  string(MAKE_C_IDENTIFIER "${_args}" _id)
+  row_cli_split_case("${_bad}")
   add_test(NAME cli.experiment_refuses_${_id} COMMAND ${CMAKE_COMMAND} -DROW=$<TARGET_FILE:row> -DCASE=path
     -DBAD=unused -DDIR=${CMAKE_CURRENT_BINARY_DIR} "-DARGS=experiment|${_args}|--trials|1|--out|${CMAKE_CURRENT_BINARY_DIR}/refused-experiment"
     -DCODE=2 "-DREASON=^row experiment: ${_reason} \\(from:to:step or a,b,c\\)\n$" -P ${_check_bad})
@@ -134,11 +142,7 @@ endforeach()
 # row experiment calibrate: a bracket that is empty or reaches v_max is refused in one line, exit 2, before any trial.
 foreach(_bad "--lo|8|--hi|8=--lo must be below --hi"
              "--hi|30=parameter drop_back_speed_delta_mps = 30: must lie in \\[0, v_max\\)")
-  string(FIND "${_bad}" "=" _eq)
-  string(SUBSTRING "${_bad}" 0 ${_eq} _args)
-  math(EXPR _eq "${_eq} + 1")
-  string(SUBSTRING "${_bad}" ${_eq} -1 _reason)
-  string(MAKE_C_IDENTIFIER "${_args}" _id)
+  row_cli_split_case("${_bad}")
   add_test(NAME cli.calibrate_refuses_${_id} COMMAND ${CMAKE_COMMAND} -DROW=$<TARGET_FILE:row> -DCASE=path
     -DBAD=unused -DDIR=${CMAKE_CURRENT_BINARY_DIR}
     "-DARGS=experiment|calibrate|${_args}|--out|${CMAKE_CURRENT_BINARY_DIR}/refused-calibrate"
