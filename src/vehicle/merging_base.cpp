@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "row/model/areas.hpp"
 
@@ -167,7 +168,7 @@ StrategyOutput MergingBase::step(const StrategyInput& given) {
       act(in, n, out);
       break;
     case Stage::returning:
-      out.accel_mps2 = std::min(adjust(in), follow_limit(ego, n.l1, p));
+      out.accel_mps2 = return_acceleration(in, n);
       if (ego.lane == ego.target_lane && ego.lane == setup_.origin_lane) stage_ = Stage::longitudinal_adjustment;
       break;
     case Stage::completed:
@@ -236,6 +237,16 @@ void MergingBase::act(const StrategyInput& in, const Neighbours& n, StrategyOutp
   out.accel_mps2 = a;
 }
 
+double MergingBase::return_acceleration(const StrategyInput& in, const Neighbours& n) const {
+  const Params& p = setup_.params;
+  const VehicleState& ego = *in.ego;
+  // On the way back the ego still occupies the target lane until it has left it: keep out of l2's forbidden area as
+  // well as l1's (the adjustment's pace towards a gap must not carry it into l2).
+  const double behind_l2 =
+      occupies_lane(ego, setup_.target_lane) ? follow_limit(ego, n.l2, p) : std::numeric_limits<double>::infinity();
+  return std::min({adjust(in), follow_limit(ego, n.l1, p), behind_l2});
+}
+
 void MergingBase::begin_return(const StrategyInput& in, const Neighbours& n, StatusReason why, double speedup,
                                StrategyOutput& out) {
   const Params& p = setup_.params;
@@ -254,7 +265,7 @@ void MergingBase::begin_return(const StrategyInput& in, const Neighbours& n, Sta
   stage_ = Stage::returning;
   out.lateral = LateralCommand::return_;
   out.lateral_speedup = speedup;
-  out.accel_mps2 = std::min(adjust(in), follow_limit(ego, n.l1, p));
+  out.accel_mps2 = return_acceleration(in, n);
   send_status(in, MergePhase::returned, why, out);
 }
 

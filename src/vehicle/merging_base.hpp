@@ -55,6 +55,9 @@ class MergingBase : public LaneChangeStrategy {
   const Perceived* intruder(const StrategyInput& in) const;
   void begin_return(const StrategyInput& in, const Neighbours& n, StatusReason why, double speedup,
                     StrategyOutput& out);
+  /// The acceleration on the way back: the adjustment's, kept out of l1's forbidden area and, while the ego still
+  /// occupies the target lane, out of l2's.
+  double return_acceleration(const StrategyInput& in, const Neighbours& n) const;
 };
 
 }  // namespace row::detail

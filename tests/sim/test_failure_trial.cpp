@@ -99,6 +99,24 @@ TEST(FailureTrial, ImmediateHardAccelerationReturns) {
   }
 }
 
+// On the way back the ego still occupies L2 and keeps out of l2's forbidden area: with a fast search speed
+// (12.27 m/s, the calibrated one) its adjustment once pushed it into l2 on the way back (Table 2 trial 149 of the new
+// strategy at 600 veh/h: `row experiment failure-trial --strategy new --flow 600 --index 149 --drop-back 12.27`).
+TEST(FailureTrial, TheWayBackKeepsOutOfL2) {
+  FailureTrialSetup s;
+  s.strategy = StrategyKind::new_strategy;
+  s.flow_veh_h = 600.0;
+  s.params.drop_back_speed_delta_mps = 12.27;
+  constexpr std::uint64_t seed = 7814263641135948594ULL;
+  draw_failure(s, seed);
+  ASSERT_NEAR(s.accel_start_s, 0.83, 0.005);  // the drawn fault of that trial
+  ASSERT_NEAR(s.accel_mps2, 1.48, 0.005);
+  const auto r = run_failure_trial(s, seed);
+  EXPECT_TRUE(r.collisions.empty()) << r.collisions.front().rear << " hit " << r.collisions.front().front;
+  EXPECT_EQ(r.state, FailureState::returned);
+  EXPECT_EQ(r.stats.returns, 1U);
+}
+
 // A batch of drawn trials: every trial has one state; those that merged are split among States 1-3.
 TEST(FailureTrial, StatesPartitionTheTrials) {
   for (auto kind : {StrategyKind::new_strategy, StrategyKind::rss}) {
