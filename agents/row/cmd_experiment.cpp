@@ -407,6 +407,7 @@ struct TrialOptions {
   std::uint64_t seed = 1;
   std::uint64_t index = 0;
   double cap_s = to_seconds(sim::MergeTrialSetup{}.time_cap);
+  double drop_back_mps = Params{}.drop_back_speed_delta_mps;
 };
 
 void add_trial_options(CLI::App& cmd, TrialOptions& t) {
@@ -422,6 +423,10 @@ void add_trial_options(CLI::App& cmd, TrialOptions& t) {
       ->capture_default_str()
       ->transform(unsigned_decimal());
   cmd.add_option("--cap", t.cap_s, "trial time cap, s")->check(finite_in(1.0, 3600.0))->capture_default_str();
+  cmd.add_option("--drop-back", t.drop_back_mps,
+                 "Params::drop_back_speed_delta_mps, m/s (as row experiment --drop-back)")
+      ->capture_default_str()
+      ->check(finite_in(0.0, 29.0));
 }
 
 /// The setup and seed of trial `index` of the point (strategy, consent, flow), exactly as the experiments run it.
@@ -432,6 +437,7 @@ std::pair<sim::MergeTrialSetup, std::uint64_t> trial_of(const TrialOptions& t) {
   point.flow_veh_h = t.flow;
   sim::MergeTrialSetup base;
   base.time_cap = from_seconds(t.cap_s);
+  base.params.drop_back_speed_delta_mps = t.drop_back_mps;
   return {ex::trial_setup(base, point), ex::lane_change_trial_seed(t.seed, point, t.index)};
 }
 
@@ -505,6 +511,7 @@ void print_failure_trial(const TrialOptions& options) {
                                options.flow};
   sim::FailureTrialSetup base;
   base.time_cap = from_seconds(options.cap_s);
+  base.params.drop_back_speed_delta_mps = options.drop_back_mps;
   const std::uint64_t seed = ex::trial_seed(options.seed, ex::failure_point_key(point), options.index);
   const auto setup = ex::failure_setup(base, point, seed);
   const auto r = sim::run_failure_trial(setup, seed);
