@@ -34,7 +34,7 @@ void print_evaluation(const ex::CalibrationEvaluation& e) {
   std::fflush(stdout);
 }
 
-/// @return the search speed `x` as text, or "beyond the bracket" for an interval end the bracket does not reach.
+/// @return the search speed `x` as text, or `beyond` for an interval end that the bracket does not reach.
 std::string bound_text(const std::optional<double>& x, const char* beyond) {
   if (!x) return beyond;
   char buf[32];
