@@ -218,7 +218,9 @@ TEST_F(Hostile, WithoutSecureTheSummaryTakesNoClaimOfTheProbe) {
 TEST_F(Hostile, WithSecureTheProbeGetsNothingIn) {
   const fs::path keys = g_root / "keys";
   Child init("init", {g_options.row, "security", "init", keys.string(), "--vehicles=ego,l1,f2,l2"});
-  ASSERT_EQ(init.wait(std::chrono::seconds{60}), 0) << init.output();
+  // A hang bound, not a timing: about 0.5 s of CPU, 1 s on a quiet machine; at a load average of 250 (the seventh
+  // flake hunt beside a CI run, docs/testing.md) it ran past 60 s.
+  ASSERT_EQ(init.wait(std::chrono::seconds{240}), 0) << init.output();
   const FleetRun r = run_with_probe("secure", {"--secure=" + keys.string()});
   const std::string& s = r.summary;
   ASSERT_NE(s.find("Merging vehicles:"), std::string::npos) << s;
