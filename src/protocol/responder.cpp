@@ -65,6 +65,12 @@ std::optional<MergeResponse> ResponderEndpoint::on_request(const MergeRequest& r
     ++stats_.not_addressed;
     return std::nullopt;
   }
+  if (request.request_id == 0) {
+    // 0 means "no request": validation refuses it at the seam; this guards a caller that skips validation, since a
+    // grant with grant_request 0 is a stance no state may show (the responder's states would all be refused).
+    ++stats_.malformed;
+    return std::nullopt;
+  }
   const auto key = std::make_pair(request.from, request.request_id);
   if (auto it = answered_.find(key); it != answered_.end()) {
     ++stats_.duplicates;

@@ -33,6 +33,9 @@ Check check_stamp(Time stamp, Time now, const ValidationLimits& l) {
 
 Check check_version(std::uint16_t version) { return version == protocol_version ? Check{} : Refusal::bad_version; }
 
+// 0 means "no request" in statuses and stances, so no request and no response may carry it.
+Check check_request_id(RequestId id) { return id == 0 ? Check{Refusal::out_of_range} : Check{}; }
+
 // The first refusal of a list of checks, in order.
 Check first(std::initializer_list<Check> checks) {
   for (const auto& c : checks) {
@@ -75,15 +78,16 @@ Check check(const MergeIntent& m, Time now, const ValidationLimits& l) {
 
 Check check(const MergeRequest& m, Time now, const ValidationLimits& l) {
   return first({check_version(m.version), check_id(m.from, l), check_id(m.to, l),
-                m.from == m.to ? Check{Refusal::self_addressed} : Check{}, check_lane(m.target_lane, l),
-                check_number(m.gap_m, -l.max_abs_gap_m, l.max_abs_gap_m), check_stamp(m.sent_at, now, l)});
+                m.from == m.to ? Check{Refusal::self_addressed} : Check{}, check_request_id(m.request_id),
+                check_lane(m.target_lane, l), check_number(m.gap_m, -l.max_abs_gap_m, l.max_abs_gap_m),
+                check_stamp(m.sent_at, now, l)});
 }
 
 Check check(const MergeResponse& m, Time now, const ValidationLimits& l) {
   const bool decision_known = m.decision == Decision::consent || m.decision == Decision::reject;
   const bool reason_known = static_cast<std::uint8_t>(m.reason) <= static_cast<std::uint8_t>(RejectReason::bad_request);
   return first({check_version(m.version), check_id(m.from, l), check_id(m.to, l),
-                m.from == m.to ? Check{Refusal::self_addressed} : Check{},
+                m.from == m.to ? Check{Refusal::self_addressed} : Check{}, check_request_id(m.request_id),
                 decision_known && reason_known ? Check{} : Refusal::unknown_enum, check_stamp(m.sent_at, now, l)});
 }
 

@@ -80,6 +80,27 @@ TEST(ResponderEndpoint, RequestToAnotherVehicleIsIgnored) {
   EXPECT_FALSE(f2.last_answer());
 }
 
+// A request with id 0 gets no answer, no draw and no grant, under every policy: a grant with grant_request 0 would
+// make every state of the responder fail its own outgoing validation (bad_stance) and so silence it.
+TEST(ResponderEndpoint, ARequestWithIdZeroIsIgnoredAndGrantsNothing) {
+  std::vector<std::unique_ptr<ResponderPolicy>> policies;
+  policies.push_back(std::make_unique<RationalResponder>());
+  policies.push_back(std::make_unique<ProbabilisticResponder>(1.0));
+  policies.push_back(std::make_unique<HumanLikeResponder>(1.0));
+  for (auto& policy : policies) {
+    Rng rng(1);
+    Rng untouched(1);
+    ResponderEndpoint f2("f2", std::move(policy));
+    EXPECT_FALSE(f2.on_request(request(0), context(40.0), seconds{1}, rng));
+    EXPECT_FALSE(f2.granted_to());
+    EXPECT_FALSE(f2.last_answer());
+    EXPECT_FALSE(f2.echo(seconds{1}, 0));
+    EXPECT_EQ(f2.stats().malformed, 1U);
+    EXPECT_EQ(f2.stats().answered, 0U);
+    EXPECT_EQ(rng.uniform(), untouched.uniform());
+  }
+}
+
 TEST(ResponderEndpoint, OneOwnerAtATimeSecondRequesterIsBusy) {
   Rng rng(1);
   ResponderEndpoint f2("f2", std::make_unique<RationalResponder>());

@@ -129,6 +129,7 @@ TEST(Validate, NegotiationMessages) {
   MergeRequest r;
   r.from = "a";
   r.to = "b";
+  r.request_id = 1;
   r.sent_at = kNow;
   EXPECT_FALSE(validate(r, kNow, kLimits));
   r.version = 1;  // version 1's negotiation messages are refused by name
@@ -142,13 +143,14 @@ TEST(Validate, NegotiationMessages) {
   MergeResponse s;
   s.from = "b";
   s.to = "a";
+  s.request_id = 1;
   s.sent_at = kNow;
   EXPECT_FALSE(validate(s, kNow, kLimits));
   s.reason = static_cast<RejectReason>(200);
   EXPECT_EQ(validate(s, kNow, kLimits), Refusal::unknown_enum);
 
   MergeStatus st;
-  st.vehicle = "a";
+  st.vehicle = "a";  // a status's request_id may be 0: it did not follow a negotiation
   st.stamp = kNow;
   EXPECT_FALSE(validate(st, kNow, kLimits));
   st.phase = last_merge_phase;
@@ -159,6 +161,42 @@ TEST(Validate, NegotiationMessages) {
   st.phase = MergePhase::declined;
   st.reason = static_cast<StatusReason>(static_cast<int>(last_status_reason) + 1);
   EXPECT_EQ(validate(st, kNow, kLimits), Refusal::unknown_enum);
+}
+
+// 0 means "no request" in statuses and stances: a request or a response carrying it is refused, so no responder can
+// be led to grant with grant_request 0 (a stance its own outgoing validation refuses, which silenced its states).
+TEST(Validate, RequestIdZeroIsRefusedInRequestsAndResponses) {
+  MergeRequest r;
+  r.from = "a";
+  r.to = "b";
+  r.request_id = 0;
+  r.sent_at = kNow;
+  EXPECT_EQ(validate(r, kNow, kLimits), Refusal::out_of_range);
+  r.request_id = 1;
+  EXPECT_FALSE(validate(r, kNow, kLimits));
+  r.request_id = std::numeric_limits<RequestId>::max();
+  EXPECT_FALSE(validate(r, kNow, kLimits));
+  r.request_id = 0;
+  r.to = "a";  // self-addressing is reported before the id
+  EXPECT_EQ(validate(r, kNow, kLimits), Refusal::self_addressed);
+
+  MergeResponse s;
+  s.from = "b";
+  s.to = "a";
+  s.request_id = 0;
+  s.sent_at = kNow;
+  EXPECT_EQ(validate(s, kNow, kLimits), Refusal::out_of_range);
+  s.request_id = 1;
+  EXPECT_FALSE(validate(s, kNow, kLimits));
+  s.request_id = 0;
+  s.version = 1;  // the version is reported first
+  EXPECT_EQ(validate(s, kNow, kLimits), Refusal::bad_version);
+
+  MergeStatus st;
+  st.vehicle = "a";
+  st.stamp = kNow;
+  st.request_id = 0;
+  EXPECT_FALSE(validate(st, kNow, kLimits));
 }
 
 TEST(Validate, AnIntentMayBeOldButNotFromTheFuture) {

@@ -26,6 +26,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -122,7 +123,7 @@ bool counts_reached(const Until& until, const std::vector<std::pair<std::string,
 bool warm_up(transport::Transport& t, const std::string& id, const std::string& peer, Clock::time_point give_up) {
   using namespace std::chrono;
   MergeRequest r;
-  r.request_id = 0;
+  r.request_id = std::numeric_limits<RequestId>::max();  // apart from the pings' 1, 2, ...; 0 is refused (no request)
   r.from = id;
   r.to = peer;
   r.target_lane = 2;

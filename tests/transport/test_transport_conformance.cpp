@@ -247,6 +247,7 @@ TEST_F(Conformance, BadSamplesAreRefusedWithTheirReason) {
   old_version.to = "bob";
   old_version.sent_at = now();
   MergeResponse bad_enum;
+  bad_enum.request_id = 1;
   bad_enum.from = "mallory";
   bad_enum.to = "bob";
   bad_enum.decision = static_cast<Decision>(7);
@@ -255,6 +256,11 @@ TEST_F(Conformance, BadSamplesAreRefusedWithTheirReason) {
   to_self.from = "mallory";
   to_self.to = "mallory";
   to_self.sent_at = now();
+  MergeRequest no_request;  // request id 0 means "no request" (it would make bob grant with grant_request 0)
+  no_request.from = "mallory";
+  no_request.to = "bob";
+  no_request.target_lane = 2;
+  no_request.sent_at = now();
   const Case cases[] = {
       {"nan speed", nan_speed, Refusal::not_finite},
       {"lane 9", far_lane, Refusal::unknown_lane},
@@ -264,6 +270,7 @@ TEST_F(Conformance, BadSamplesAreRefusedWithTheirReason) {
       {"version 99", old_version, Refusal::bad_version},
       {"decision 7", bad_enum, Refusal::unknown_enum},
       {"to itself", to_self, Refusal::self_addressed},
+      {"request id 0", no_request, Refusal::out_of_range},
   };
   // One case at a time: each bad sample is written alone and the test waits (bounded) until b has refused it. The
   // verdict depends on what arrived, not on order across topics nor on more samples than a key's history keeps

@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -42,7 +43,7 @@ bool warm_up(row::transport::Transport& t, const std::string& id, const std::str
   using namespace row;
   using namespace std::chrono;
   MergeRequest r;
-  r.request_id = 0;
+  r.request_id = std::numeric_limits<RequestId>::max();  // apart from the pings' 1, 2, ...; 0 is refused (no request)
   r.from = id;
   r.to = peer;
   r.target_lane = 2;

@@ -103,6 +103,7 @@ struct ResponderStats {
   std::uint64_t answered = 0;
   std::uint64_t duplicates = 0;     ///< requests seen before, answered again with the same answer
   std::uint64_t not_addressed = 0;  ///< requests to another vehicle, ignored
+  std::uint64_t malformed = 0;      ///< requests with request_id 0 (no request), ignored
   std::uint64_t busy = 0;           ///< rejected because the area was granted to another vehicle
 };
 
