@@ -76,7 +76,11 @@ std::optional<MergeResponse> ResponderEndpoint::on_request(const MergeRequest& r
     ++stats_.duplicates;
     last_answer_ = it->second.first;
     echo_until(key, now + context.params.feedback_window);
-    return it->second.second;
+    // The same answer, stamped with the step it is written in (a message is stamped with its step, Section 1.4):
+    // a lockstep receiver files it under the step its sender counts it in.
+    std::optional<MergeResponse> repeat = it->second.second;
+    if (repeat) repeat->sent_at = now;
+    return repeat;
   }
   Answer answer;
   RejectReason reason = RejectReason::none;

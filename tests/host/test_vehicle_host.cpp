@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <optional>
 
 #include "row/host/vehicle_host.hpp"
 #include "row/protocol/message_text.hpp"
@@ -84,6 +85,31 @@ TEST(VehicleHost, ARequestIsAnsweredInTheStepAfterItWasHeardAndTheInboxEmpties) 
   const HostStep& next = host.step(2 * step, step);  // nothing heard since: no second answer
   EXPECT_TRUE(std::none_of(next.sent.begin(), next.sent.end(),
                            [](const Message& m) { return std::holds_alternative<MergeResponse>(m); }));
+}
+
+// A requester that did not see the answer sends the request again; the repeat is the stored answer, stamped with
+// the step it is written in, so a lockstep receiver files it under the step its sender counts it in (a repeat that
+// kept the first answer's stamp was filed under an old step and stalled the fleet).
+TEST(VehicleHost, ARepeatedRequestIsAnsweredAgainStampedWithTheStepItIsWrittenIn) {
+  VehicleHost host(driving("f2", 2, 0.0), Params{}, Rng(1));
+  host.hear(Time{0}, {Message{state_of("ego", 1, 60.0, Time{0})}});
+  host.step(Time{0}, step);
+  host.hear(step, {Message{request_to("f2", Time{0})}, Message{state_of("ego", 1, 62.0, step)}});
+  const auto response_of = [](const HostStep& s) {
+    const auto it = std::find_if(s.sent.begin(), s.sent.end(),
+                                 [](const Message& m) { return std::holds_alternative<MergeResponse>(m); });
+    return it == s.sent.end() ? std::optional<MergeResponse>{} : std::get<MergeResponse>(*it);
+  };
+  const auto first = response_of(host.step(step, step));
+  ASSERT_TRUE(first);
+  for (int k = 2; k < 5; ++k) host.step(k * step, step);
+  host.hear(5 * step, {Message{request_to("f2", 5 * step)}, Message{state_of("ego", 1, 70.0, 5 * step)}});
+  const auto again = response_of(host.step(5 * step, step));
+  ASSERT_TRUE(again);
+  EXPECT_EQ(again->decision, first->decision);
+  EXPECT_EQ(again->reason, first->reason);
+  EXPECT_EQ(again->request_id, first->request_id);
+  EXPECT_EQ(again->sent_at, 5 * step);
 }
 
 TEST(VehicleHost, ALostPeerStaysInThePerceptionMarkedLostUntilItsNextState) {

@@ -66,7 +66,9 @@ TEST(ResponderEndpoint, DuplicateRequestGetsTheSameAnswer) {
   for (RequestId id = 1; id <= 20; ++id) {
     auto again = f2.on_request(request(id), context(40.0), seconds{2}, rng);
     ASSERT_TRUE(again);
-    EXPECT_EQ(*again, first[id - 1]) << "request " << id;  // same answer, same time stamp: a repeat, not a new one
+    MergeResponse expected = first[id - 1];  // the same answer, stamped with the time it is written again
+    expected.sent_at = seconds{2};
+    EXPECT_EQ(*again, expected) << "request " << id;
   }
   EXPECT_EQ(f2.stats().duplicates, 20U);
   EXPECT_EQ(f2.stats().answered, 20U);
