@@ -1,6 +1,7 @@
 #include "row/vehicle/vehicle.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "row/model/areas.hpp"
@@ -20,6 +21,17 @@ std::unique_ptr<ResponderPolicy> make_policy(const VehicleSetup& s) {
 // How strongly a silent answer is shown: a mild deceleration (consent) or a clear acceleration (reject).
 constexpr double silent_consent_accel_mps2 = -0.5;  // m/s^2
 constexpr double silent_reject_accel_mps2 = 1.0;    // m/s^2
+
+// Below this speed error the cruise controller is at its desired speed: a = 0 exactly. The geometric approach
+// v' = v + 0.08 (v_d - v) stalls within a few dozen ulps of v_d (18 -> 20 m/s settles at 19.99999999999998), and
+// the residual 1.7e-14 m/s^2 would read as accelerating to a requester whose tolerance is 0 (the paper's).
+constexpr double cruise_deadband_mps = 1e-9;
+
+double cruise_acceleration(double desired_mps, double speed_mps, const Params& p) {
+  const double error = desired_mps - speed_mps;
+  if (std::abs(error) < cruise_deadband_mps) return 0.0;
+  return std::clamp(0.8 * error, -p.comfort_brake_mps2, p.a_max_accel_mps2);
+}
 
 }  // namespace
 
@@ -56,7 +68,7 @@ Vehicle& Vehicle::operator=(Vehicle&&) noexcept = default;
 
 double Vehicle::driving_acceleration(Time now, const Perception& perceived) {
   const Params& p = params_;
-  double a = std::clamp(0.8 * (setup_.desired_speed_mps - state_.speed_mps), -p.comfort_brake_mps2, p.a_max_accel_mps2);
+  double a = cruise_acceleration(setup_.desired_speed_mps, state_.speed_mps, p);
   if (shown_answer_ && now < shown_until_ && (!fault_ || fault_->shows_silent_answers())) {
     a = *shown_answer_ == Answer::silent_reject ? silent_reject_accel_mps2 : std::min(a, silent_consent_accel_mps2);
   }
