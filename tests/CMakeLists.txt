@@ -15,8 +15,39 @@ function(row_add_test name source)
   if(NOT ARG_LABELS)
     set(ARG_LABELS core)
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT 120)
+  # One label: gtest_discover_tests writes the properties unquoted into its generated file, where a list would split
+  # into name-value pairs ("LABELS transport fastdds TIMEOUT 120" loses the second label and the TIMEOUT).
+  list(LENGTH ARG_LABELS _count)
+  if(NOT _count EQUAL 1)
+    message(FATAL_ERROR "row_add_test(${name}): one label, not '${ARG_LABELS}' (gtest_discover_tests splits a list)")
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS ${ARG_LABELS} TIMEOUT 120)
 endfunction()
+
+# Gives every test of the calling directory that has no TIMEOUT one of `seconds` (docs/testing.md: every wait is
+# bounded; ctest's own default is no practical bound). Called at the end of a directory's CMakeLists.txt; the check
+# `tests.registration` finds a test that still has none.
+function(row_default_timeout seconds)
+  get_property(_tests DIRECTORY PROPERTY TESTS)
+  foreach(_test IN LISTS _tests)
+    get_test_property(${_test} TIMEOUT _timeout)
+    if(NOT _timeout)
+      set_tests_properties(${_test} PROPERTIES TIMEOUT ${seconds})
+    endif()
+  endforeach()
+endfunction()
+
+# The registration rules ctest can show (docs/testing.md): every test has a TIMEOUT and a label, no two tests pass the
+# same --domain; and the check refuses a tree that breaks them.
+add_test(NAME tests.registration
+         COMMAND ${CMAKE_COMMAND} -DCTEST=${CMAKE_CTEST_COMMAND} -DBUILD=${PROJECT_BINARY_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/registration/check_registration.cmake)
+add_test(NAME tests.registration_refuses_a_bad_tree
+         COMMAND ${CMAKE_COMMAND} -DCTEST=${CMAKE_CTEST_COMMAND}
+                 -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/registration/check_registration.cmake
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/registration_bad_tree
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/registration/refuses_bad_registration.cmake)
+set_tests_properties(tests.registration tests.registration_refuses_a_bad_tree PROPERTIES LABELS core TIMEOUT 300)
 
 # The include rule of the layers (scripts/check-layers): no include crosses a layer the wrong way.
 add_test(NAME layers.include_rule COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-layers ${PROJECT_SOURCE_DIR})

@@ -152,3 +152,5 @@ endforeach()
 # The default trace name of `row fleet` keeps the trace in the working folder whatever the scenario's name holds.
 add_test(NAME cli.fleet_trace_name_stays_here COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/trace_name.sh $<TARGET_FILE:row>)
 set_tests_properties(cli.fleet_trace_name_stays_here PROPERTIES LABELS core TIMEOUT 60)
+
+row_default_timeout(120)

@@ -15,7 +15,7 @@ fail() { echo "FAIL: $*"; ls -laR "$work" | head -n 40; exit 1; }
 refused() {
   regex=$1
   shift
-  "$row" security init "$@" >"$work/out" 2>"$work/err" </dev/null
+  timeout -k 5 240 "$row" security init "$@" >"$work/out" 2>"$work/err" </dev/null
   rc=$?
   [ "$rc" = 2 ] || fail "exit $rc (expected 2): $* ($(head -c 300 "$work/err"))"
   [ "$(wc -l <"$work/err")" -eq 1 ] || fail "stderr is not one line: $(cat "$work/err")"
@@ -44,15 +44,15 @@ case $case in
     mkdir "$work/bin"
     printf '#!/bin/sh\necho "stand-in openssl fails" >&2\nexit 1\n' >"$work/bin/openssl"
     chmod +x "$work/bin/openssl"
-    PATH="$work/bin:$PATH" "$row" security init "$work/deep/k" --vehicles a,b >"$work/out" 2>"$work/err" </dev/null
+    PATH="$work/bin:$PATH" timeout -k 5 240 "$row" security init "$work/deep/k" --vehicles a,b >"$work/out" 2>"$work/err" </dev/null
     rc=$?
     [ "$rc" = 2 ] || fail "exit $rc with a failing openssl (expected 2)"
     grep -q "openssl genpkey failed" "$work/err" || fail "no reason given: $(cat "$work/err")"
     nothing_but  # neither deep/ (created by this run) nor deep/k nor a partial sibling remains
     ;;
   scenario)
-    "$row" scenario default >"$work/fig2.textproto" || fail "row scenario default"
-    "$row" security init "$work/k" --scenario "$work/fig2.textproto" >"$work/out" 2>"$work/err" </dev/null ||
+    timeout -k 5 60 "$row" scenario default >"$work/fig2.textproto" || fail "row scenario default"
+    timeout -k 5 240 "$row" security init "$work/k" --scenario "$work/fig2.textproto" >"$work/out" 2>"$work/err" </dev/null ||
       fail "exit $? ($(cat "$work/err"))"
     for id in ego l1 t0 t18 fleet; do
       [ -f "$work/k/$id/cert.pem" ] && [ -f "$work/k/$id/permissions.p7s" ] || fail "no identity for $id"

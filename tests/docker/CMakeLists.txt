@@ -19,3 +19,5 @@ set_tests_properties(docker.compose_refuses_service_names PROPERTIES LABELS core
 add_test(NAME docker.compose_refusal_exits_2
          COMMAND sh -c "\"$1\" scenario compose \"$2\"; test $? -eq 2" sh $<TARGET_FILE:row> ${_here}/bad_service.textproto)
 set_tests_properties(docker.compose_refusal_exits_2 PROPERTIES LABELS core)
+
+row_default_timeout(120)

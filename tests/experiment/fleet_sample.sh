@@ -15,10 +15,10 @@ for ((k = ${FIRST:-0}; k < n; k++)); do
   arm=${arms[$((k % ${#arms[@]}))]}
   strategy=${arm%%:*} consent=${arm##*:}
   args=(--strategy "$strategy" --consent "$consent" --flow "$flow" --seed "$seed" --index "$k")
-  line=$("$row" experiment trial "${args[@]}") || { echo "FAIL: in-process trial $k: $line"; exit 1; }
+  line=$(timeout -k 5 300 "$row" experiment trial "${args[@]}") || { echo "FAIL: in-process trial $k: $line"; exit 1; }
   outcome=$(sed -n 's/^trial [0-9]* seed [0-9]*: \([a-z]*\) time_s \([0-9.]*\) .*/\1/p' <<<"$line")
   time_s=$(sed -n 's/^trial [0-9]* seed [0-9]*: \([a-z]*\) time_s \([0-9.]*\) .*/\2/p' <<<"$line")
-  "$row" experiment trial-scenario "${args[@]}" >"$dir/$k.textproto" || { echo "FAIL: trial-scenario $k"; exit 1; }
+  timeout -k 5 60 "$row" experiment trial-scenario "${args[@]}" >"$dir/$k.textproto" || { echo "FAIL: trial-scenario $k"; exit 1; }
   # The outcome is decided once the ego has completed: run the fleet just past that (or to the cap).
   until=$(awk -v o="$outcome" -v t="$time_s" 'BEGIN { if (o == "completed") printf "%.1f", t + 0.5; else print "" }')
   until_args=()

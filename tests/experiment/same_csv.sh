@@ -7,7 +7,7 @@ row=$1 cmake=$2
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 for t in 1 2; do
-  "$row" experiment all --trials 12 --flows 600,1200 --budgets 20:180:40 --seed 5 --threads "$t" --out "$dir/t$t" \
+  timeout -k 5 600 "$row" experiment all --trials 12 --flows 600,1200 --budgets 20:180:40 --seed 5 --threads "$t" --out "$dir/t$t" \
     >"$dir/t$t.log" 2>&1 || { echo "FAIL: row experiment all --threads $t"; cat "$dir/t$t.log"; exit 1; }
 done
 for f in fig9.csv fig10.csv table2.csv comparison.md; do

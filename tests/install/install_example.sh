@@ -1,9 +1,9 @@
 #!/bin/sh
-# install_example.sh CMAKE BUILD SOURCE NETNS_RUN: installs BUILD (cmake --install, DESTDIR staging under /tmp),
+# install_example.sh CMAKE BUILD SOURCE NETNS_RUN DOMAIN: installs BUILD (cmake --install, DESTDIR staging under /tmp),
 # builds examples/own_loop against the staged tree with find_package(row), and runs it in-process and over
-# Cyclone DDS (in a network namespace of its own, domain 224). Exit 0 when both runs completed the lane change.
+# Cyclone DDS (in a network namespace of its own, on DOMAIN). Exit 0 when both runs completed the lane change.
 set -eu
-cmake=$1 build=$2 src=$3 netns_run=$4
+cmake=$1 build=$2 src=$3 netns_run=$4 domain=$5
 work=$(mktemp -d /tmp/row-install-XXXXXX)
 trap 'rm -rf "$work"' EXIT
 DESTDIR=$work/stage "$cmake" --install "$build" --prefix /usr >"$work/install.log"
@@ -17,4 +17,4 @@ if grep -q protobuf "$link"; then
   echo "own_loop links Protobuf, which the core and transport components do not need"; exit 1
 fi
 timeout -k 5 60 "$work/own_loop/own_loop" inproc
-timeout -k 5 120 "$netns_run" "$work/own_loop/own_loop" cyclonedds 224
+timeout -k 5 120 "$netns_run" "$work/own_loop/own_loop" cyclonedds "$domain"

@@ -53,3 +53,5 @@ add_test(NAME scenario.check_refuses_too_large COMMAND ${CMAKE_COMMAND} -DROW=$<
   -DDIR=${CMAKE_CURRENT_BINARY_DIR} "-DARGS=scenario|check|@FILE@" -DCODE=1
   "-DREASON=cannot read the scenario: 5242880 bytes, more than the limit of 4194304 bytes" -P ${_check_bad})
 set_tests_properties(scenario.check_refuses_too_large PROPERTIES LABELS core TIMEOUT 60)
+
+row_default_timeout(120)

@@ -1,12 +1,13 @@
 # The scenarios with expectations (scenarios/fig11-*, fail-*, fault-*): each one in-process (label core) and as a
-# lockstep fleet over Cyclone DDS (label dds), with the same trace digest. DDS domains 200 + n, one per scenario.
+# lockstep fleet over Cyclone DDS (label dds), with the same trace digest. DDS domains 30 + n, one per scenario
+# (30-59 are kept for them: no other test uses a domain below 61).
 file(GLOB _scenarios RELATIVE ${PROJECT_SOURCE_DIR}/scenarios CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/scenarios/fig11-*.textproto
   ${PROJECT_SOURCE_DIR}/scenarios/fail-*.textproto
   ${PROJECT_SOURCE_DIR}/scenarios/fault-*.textproto)
 list(SORT _scenarios)
 set(_script ${CMAKE_CURRENT_SOURCE_DIR}/run_scenario.sh)
-set(_domain 200)
+set(_domain 30)
 foreach(_file ${_scenarios})
   string(REPLACE ".textproto" "" _name ${_file})
   add_test(NAME scenario.${_name}.inproc COMMAND ${_script} $<TARGET_FILE:row> ${PROJECT_SOURCE_DIR}/scenarios/${_file})
@@ -20,3 +21,6 @@ foreach(_file ${_scenarios})
   endif()
   math(EXPR _domain "${_domain} + 1")
 endforeach()
+if(_domain GREATER 60)
+  message(FATAL_ERROR "tests/scenarios: more scenarios than domains 30-59; give them a larger range")
+endif()

@@ -78,3 +78,5 @@ endforeach()
 add_test(NAME trace.cli_plot_error_is_one_line COMMAND ${CMAKE_COMMAND} -DROW=$<TARGET_FILE:row> -DTRACE=${_trace}
   -DDIR=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_plot_error.cmake)
 set_tests_properties(trace.cli_plot_error_is_one_line PROPERTIES LABELS core FIXTURES_REQUIRED trace_file)
+
+row_default_timeout(120)

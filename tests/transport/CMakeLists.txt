@@ -4,9 +4,9 @@ row_add_test(test_incoming_queue test_incoming_queue.cpp LIBS row::transport LAB
 row_add_test(test_config_checks test_config_checks.cpp LIBS row::transport_base LABELS transport)
 if(ROW_WITH_FASTDDS)
   # The thread id cache an executable opts into (row::fastdds_tid_cache, tid_cache.cpp): a unit test, no participant
-  # is created.
+  # is created. Label fastdds (the Fast DDS adapter's piece; row_add_test takes one label).
   row_add_test(test_fastdds_thread_id test_fastdds_thread_id.cpp LIBS row::fastdds_tid_cache ${CMAKE_DL_LIBS}
-               LABELS "transport;fastdds")
+               LABELS fastdds)
 endif()
 
 # The conformance suite: one executable, registered once per backend. DDS runs go through scripts/netns-run (a
