@@ -2,8 +2,9 @@
 <!--
   The row project's default Cyclone DDS configuration (Cyclone DDS 0.10.2): every packet stays on this host.
 
-  Embedded into the cyclonedds backend at build time (row_embed_file) and used whenever
-  BackendConfig::vendor_config_file is empty. docs/transport-cyclonedds.md explains each choice.
+  Embedded into the cyclonedds backend at build time (row_embed_file). The backend takes, in this order: the XML
+  generated for a network spec other than loopback (network_config.hpp, BackendConfig::vendor_config_text), else
+  the text of BackendConfig::vendor_config_file, else this file. docs/transport-cyclonedds.md explains each choice.
 
   - Loopback only: "lo" is the one interface. The machine also has eth0; Cyclone picks it when left to its
     defaults, and this project must never send there.

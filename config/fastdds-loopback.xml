@@ -2,8 +2,9 @@
 <!--
   The row project's default Fast DDS configuration (Fast DDS 2.9.1): every packet stays on this host.
 
-  Embedded into the fastdds backend at build time (row_embed_file) and used whenever
-  BackendConfig::vendor_config_file is empty. A file of your own given as vendor_config_file must define a
+  Embedded into the fastdds backend at build time (row_embed_file). The backend takes, in this order: the XML
+  generated for a network spec other than loopback (network_config.hpp, BackendConfig::vendor_config_text), else
+  BackendConfig::vendor_config_file, else this file. A file of your own given as vendor_config_file must define a
   participant profile named "row_participant"; start from a copy of this one. docs/transport-fastdds.md explains
   each choice.
 
@@ -19,9 +20,10 @@
     closed one), so a large range costs packets. The backend gives the multicast peer its port (Fast DDS 2.9.1
     would give it the unicast ports of the range).
   - User data: unicast on 127.0.0.1 only (no user multicast).
-  - The domain id is not set here: the backend passes BackendConfig::domain_id. Nor is the participant lease: the
-    backend sets it from BackendConfig::liveliness_lease (it is how a killed peer is detected), overriding any
-    leaseDuration / leaseAnnouncement of this file.
+  - The domain id is not set here: the backend passes BackendConfig::domain_id. Nor is the participant lease, and
+    the backend does not set it either: it is Fast DDS's default (20 s) unless a vendor file sets leaseDuration.
+    A killed peer is found by the vehicle_state watch reader's deadline, BackendConfig::liveliness_lease
+    (src/transport/fastdds/topic_qos.hpp).
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>

@@ -157,7 +157,8 @@ void add_vehicle(CLI::App& app, Context& context) {
       ->transform(unsigned_decimal());
   cmd->add_option("--vendor-config", o->vendor_config, "a vendor XML file of your own (default: loopback only)");
   cmd->add_option("--wait-bound", o->wait_bound_ms,
-                  "longest wait for the clock, ms (at most 2 days: `row fleet` passes --step-bound + --loss-bound)")
+                  "longest wait for the clock, ms (at most 2 days: `row fleet` passes the larger of --step-bound + "
+                  "--loss-bound and --startup-bound)")
       ->capture_default_str()
       ->transform(integer_in(1, 172800000));
   cmd->add_option("--epoch-ns", o->epoch_ns,

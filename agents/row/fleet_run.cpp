@@ -189,8 +189,9 @@ bool lane_change_outcome(const ChildExit& e) {
           e.code == static_cast<int>(VehicleExit::merge_aborted));
 }
 
-// Real time: no clock master. Step k is released once the wall clock is two steps and a grace period past it,
-// with whatever arrived; the run ends a second after its last step.
+// Real time: no clock master. Step k is released, with whatever arrived, once the run time passes the start of
+// step k+2 plus a 200 ms grace; the observer returns when it releases the last step, two steps and 200 ms after
+// that step's start.
 void run_realtime_observer(const scenario::Plan& plan, const FleetSettings& settings, const std::atomic<bool>& stop,
                            transport::Transport& t, Children& children, fleet::ForeignRunWatch& watch,
                            std::chrono::system_clock::time_point epoch, const std::vector<Message>& initial,

@@ -52,15 +52,16 @@ std::vector<std::string> split_commas(std::string_view list) {
   }
 }
 
-// Across hosts, not the loopback file's timings (20 ms heartbeats, 10 ms NACK delay, 1 MB receive buffers): with
+// Across hosts, not the loopback file's timings (config/cyclonedds-loopback.xml: 20 ms heartbeats, 5 ms to 100 ms,
+// AutoReschedNackDelay 200 ms, Cyclone's default receive buffers; the 10 ms NACK delay is the same here): with
 // 100 participants every multicast heartbeat reaches every process and asks each for an ACKNACK, and while the
 // fleet discovers itself nearly every writer has a reader that has not acknowledged yet. Measured on 2 cores
-// (docs/deployment.md, "Measured"): the processes then spend their time on heartbeats and acknowledgements, their
-// sockets overflow (6% of the datagrams dropped, each drop repaired again), and 100 vehicles never join. Slower
-// heartbeats, larger receive buffers and a participant lease that outlasts a starved start (Cyclone's default is
-// 10 s: a proxy participant whose announcements waited longer in a queue was deleted and discovered again, 5717
-// times in one run) are what made 100 vehicles join. A lost sample waits for the next heartbeat (up to 2 s) instead
-// of 100 ms: a lockstep step takes longer then, the run stays the same.
+// (docs/archive/deployment-history.md, "What kept 100 vehicles from joining, measured"): the processes then spend their
+// time on heartbeats and acknowledgements, their sockets overflow (6% of the datagrams dropped, each drop repaired
+// again), and 100 vehicles never join. Slower heartbeats, larger receive buffers and a participant lease that outlasts
+// a starved start (Cyclone's default is 10 s: a proxy participant whose announcements waited longer in a queue was
+// deleted and discovered again, 5717 times in one run) are what made 100 vehicles join. A lost sample waits for the
+// next heartbeat (up to 2 s) instead of 100 ms: a lockstep step takes longer then, the run stays the same.
 constexpr const char* cyclone_internal = R"(    <Internal>
       <HeartbeatInterval min="50ms" minsched="200ms" max="2s">500ms</HeartbeatInterval>
       <NackDelay>10ms</NackDelay>

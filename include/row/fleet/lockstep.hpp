@@ -5,9 +5,10 @@
 ///
 /// The protocol (docs/fleet.md): the clock master sends ClockTick{k, t_k, expected}; each vehicle, once it holds
 /// every sample of step k-1 (`expected` in total, its own included), steps from t_k to t_k+1 on what it knew at k-1,
-/// writes its messages (stamped t_k) and its state (stamped t_k+1), then StepReport{k, written}. The master sums
-/// the reports into the next tick's `expected`. Because every step sees exactly the samples of the step before, in
-/// canonical order, a run is the same whatever the vendor, the host or the delivery order.
+/// writes its messages (stamped t_k) and its state (stamped t_k+1), then StepReport{k+1, written} (StepReport{0}
+/// is its "ready" after the join). The master sums the reports of k+1 into tick k+1's `expected`. Because every step
+/// sees exactly the samples of the step before, in canonical order, a run is the same whatever the vendor, the host or
+/// the delivery order.
 
 #include <cstdint>
 #include <map>

@@ -32,7 +32,8 @@ std::optional<double> braking_deceleration(double v_follower_mps, const Params& 
 
 /// Eq 1-1: F(l,f) = [ v_f rho + v_f^2 / (2 a_f,brake) - v_l^2 / (2 a_max,brake) ]^+, the forbidden area the leader
 /// owns behind it: room for the follower to stop after its reaction time if the leader brakes as hard as it can.
-/// @param rho_s the follower's reaction time (rho for an automated vehicle, rho_human for a human one).
+/// @param rho_s the follower's reaction time: rho_human from forbidden_f2 (Eq 6, f2 whatever its driver), rho from
+///              every other caller.
 std::optional<double> forbidden_area(double v_leader_mps, double v_follower_mps, double rho_s,
                                      const Params& p) noexcept;
 

@@ -3,7 +3,8 @@
 /// @brief Gap acceptance: direct merging (Eq 2), negotiated merging (Eq 3) and the RSS rule.
 ///
 /// Each rule returns a GapVerdict that names every condition that failed, so a log or a test can say why a gap was
-/// refused. An absent neighbour (no l1, l2 or f2 within sensor range) satisfies its conditions.
+/// refused. An absent l1 or l2 (none within sensor range) satisfies its conditions in every rule; an absent f2
+/// satisfies its conditions in Eq 2 and RSS, and fails Eq 3 (f2_beyond_negotiable: nobody to negotiate with).
 ///
 /// @verbatim
 ///   L2   [f2] <-- d(ego,f2) --> . . . . . . . . <-- d(ego,l2) --> [l2]

@@ -3,8 +3,8 @@
 /// @brief Traces: a file of what the vehicles of one run said, step by step, for summaries, plots and replay checks.
 ///
 /// The format (idl/row/trace.proto, docs/trace.md) is a sequence of length-delimited Protobuf records: one header,
-/// one entry per recorded message, at most one footer with the events the fleet noticed. No Protobuf type appears
-/// in this header: a trace is read into and written from the project's own values.
+/// one entry per recorded message, exactly one footer (the last record) with the events the fleet noticed. No Protobuf
+/// type appears in this header: a trace is read into and written from the project's own values.
 ///
 /// @code
 ///   auto opened = row::trace::TraceWriter::open("run.trace");
@@ -79,7 +79,7 @@ using TraceEntry = std::pair<std::int64_t, Message>;
 struct Trace {
   TraceHeader header;
   std::vector<TraceEntry> entries;  ///< in file order
-  std::vector<TraceEvent> events;   ///< from the footer; empty when there was none
+  std::vector<TraceEvent> events;   ///< from the footer; empty when it holds none
 };
 
 /// Why bytes are not a trace: the byte offset of the record (or varint) at fault, and what is wrong.
@@ -189,7 +189,7 @@ std::optional<TraceError> stream_trace_file(const std::string& path, TraceSink& 
 std::variant<Trace, TraceError> parse_trace(std::string_view bytes);
 
 /// @brief Reads the whole file at `path` into a Trace (stream_trace_file). Its memory grows with the trace: the
-/// commands that need only numbers stream instead (summary_text_of_file, digest_of_file).
+/// commands that need only numbers stream instead (summary_text_of_file, fingerprint_of_file).
 /// @return the trace, or the first problem; a missing or unreadable file is a TraceError at offset 0.
 std::variant<Trace, TraceError> read_trace(const std::string& path);
 

@@ -71,7 +71,8 @@ struct Violation {
 
 struct JudgedCollision {
   Collision collision;
-  /// The vehicle that broke the right-of-way first, of the two (or against either), if any did.
+  /// The first violation committed by either of the two vehicles (against any vehicle), if any; a violation by a
+  /// third vehicle against one of them does not count.
   std::optional<Violation> first_violation;
 };
 

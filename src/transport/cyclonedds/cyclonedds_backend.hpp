@@ -14,10 +14,12 @@ namespace row::transport::cyclonedds {
 /// converted (not validated) and pushed to `queue`, with PeerEvents for vehicle_state instances that come alive or
 /// are lost (writer liveliness lease config.liveliness_lease, or disposal at a clean exit).
 ///
-/// The domain is configured with config/cyclonedds-loopback.xml (embedded at build time: loopback only) or with the
-/// XML text of config.vendor_config_file. Several backends of one process may share a domain id: they share one
-/// Cyclone domain, which must then get the same XML (see domain_registry.hpp). A backend does not hear itself.
-/// Destroying the backend deletes its participant; no listener runs after the destructor returns.
+/// The domain is configured with, in this order: config.vendor_config_text (the XML generated for a --network spec
+/// other than loopback, network_config.hpp) when not empty, else the XML text of config.vendor_config_file when
+/// not empty, else config/cyclonedds-loopback.xml (embedded at build time: loopback only). Several backends of one
+/// process may share a domain id: they share one Cyclone domain, which must then get the same XML (see
+/// domain_registry.hpp). A backend does not hear itself. Destroying the backend deletes its participant; no listener
+/// runs after the destructor returns.
 ///
 /// @code
 ///   auto queue = std::make_shared<row::transport::IncomingQueue>();

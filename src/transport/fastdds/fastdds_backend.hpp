@@ -13,13 +13,16 @@ namespace row::transport::fastdds {
 /// @brief Makes a Fast DDS backend: one participant on `config.domain_id`, one topic and one writer per Topic, and
 /// a reader (with a listener pushing into `queue`) for each topic of `config.subscriptions` (empty: every topic).
 ///
-/// The participant takes the profile "row_participant" of the shipped loopback-only configuration
-/// (config/fastdds-loopback.xml, compiled in), or of `config.vendor_config_file` when that is not empty.
-/// Received samples are converted, not validated, and pushed as Message; the vehicle_state reader also pushes
-/// PeerEvent{id, true} before a peer's first state and PeerEvent{id, false} when the writer of that state is gone:
-/// its backend closed, or its participant lease (the peer's liveliness_lease) expired because its process died or
-/// froze. Samples written by this backend itself are not delivered to it. Several backends of one process on one
-/// domain hear each other.
+/// The participant takes the profile "row_participant" of, in this order: `config.vendor_config_text` (the XML
+/// generated for a --network spec other than loopback, network_config.hpp) when not empty, else
+/// `config.vendor_config_file` when not empty, else the shipped loopback-only configuration
+/// (config/fastdds-loopback.xml, compiled in). Received samples are converted, not validated, and pushed as
+/// Message; the vehicle_state reader also pushes PeerEvent{id, true} before a peer's first state and
+/// PeerEvent{id, false} when that state stops: its writer left (its backend closed) or lost its liveliness, its
+/// instance was disposed, or no state of it came for one liveliness_lease (the watch reader's deadline, how a peer
+/// that died or froze is found; topic_qos.hpp). The backend does not set the participant lease: it is Fast DDS's
+/// default (20 s) unless the XML sets it. Samples written by this backend itself are not delivered to it. Several
+/// backends of one process on one domain hear each other.
 ///
 /// @code
 ///   auto queue = std::make_shared<row::transport::IncomingQueue>();

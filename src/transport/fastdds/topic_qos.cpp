@@ -39,10 +39,11 @@ void apply_common(Qos& qos, const TopicQos& wanted, const BackendConfig& config,
 dds::DataWriterQos writer_qos(Topic topic, const BackendConfig& config) {
   dds::DataWriterQos qos = dds::DATAWRITER_QOS_DEFAULT;
   const TopicQos wanted = qos_of(topic);
-  // A reliable volatile writer keeps at least writer_repair_depth samples per instance, so that a sample lost on
-  // the way is still repaired after the writer wrote the next one (with keep-last 1, Fast DDS answers the repair
+  // A reliable volatile writer would keep at least writer_repair_depth samples per instance, so that a sample lost
+  // on the way is still repaired after the writer wrote the next one (with keep-last 1, Fast DDS answers the repair
   // request with a gap and the reader never sees that sample: a lockstep vehicle then waits forever for it).
-  // Readers keep the topic's depth; a transient-local writer keeps it too (late joiners get only that many).
+  // Every topic of qos_of is transient-local, so every writer keeps the topic's depth (late joiners get only that
+  // many).
   const std::int32_t depth =
       wanted.reliable && !wanted.transient_local ? std::max(depth_of(wanted), writer_repair_depth) : depth_of(wanted);
   apply_common(qos, wanted, config, depth);

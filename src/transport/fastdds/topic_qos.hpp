@@ -2,8 +2,9 @@
 /// @file
 /// @brief The project's per-topic QoS (row::transport::qos_of) expressed in Fast DDS writer and reader QoS.
 ///
-/// Beyond qos_of(): a reliable volatile writer keeps at least writer_repair_depth samples per instance (its
-/// readers keep the topic's depth), explicit ResourceLimits (max_instances from the config, depth samples per instance:
+/// Beyond qos_of(): every writer keeps the topic's depth per instance, readers that of reader_qos_of
+/// (writer_repair_depth, the least depth of a reliable volatile writer, applies to no topic: qos_of makes every
+/// topic transient-local), explicit ResourceLimits (max_instances from the config, depth samples per instance:
 /// Fast DDS's default caps a keyed topic at 10 instances), a 20 ms reliable heartbeat (the default 3 s would stall
 /// repairs past the protocol's 3 s feedback window), data sharing off (no /dev/shm segments), history memory that may
 /// grow (strings are unbounded in the IDL), XCDR1 representation (the types are @final; Cyclone DDS expects XCDR1), and
@@ -41,7 +42,8 @@ eprosima::fastdds::dds::DataReaderQos reader_qos(Topic topic, const BackendConfi
 ///         never taken (KEEP_LAST 1 bounds its history).
 eprosima::fastdds::dds::DataReaderQos watch_reader_qos(const BackendConfig& config);
 
-/// The least keep-last depth per instance of a reliable volatile writer (see writer_qos()).
+/// The least keep-last depth per instance of a reliable volatile writer (see writer_qos()). Every topic of qos_of
+/// is transient-local, so no writer takes it.
 constexpr std::int32_t writer_repair_depth = 8;
 
 /// @return the reliable writer's heartbeat period the backend uses, in milliseconds.
