@@ -75,6 +75,7 @@ if(NOT ROW_CORE_ONLY AND NOT ROW_FUZZ)
                        FAIL_REGULAR_EXPRESSION "CMake Error;Configuring incomplete")
 endif()
 
+add_subdirectory(io)
 add_subdirectory(model)
 add_subdirectory(protocol)
 add_subdirectory(vehicle)

@@ -4,7 +4,6 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -12,6 +11,7 @@
 #include "exit_codes.hpp"
 #include "option_checks.hpp"
 #include "row/experiment/calibration.hpp"
+#include "row/io/output_file.hpp"
 
 namespace row::cli {
 namespace {
@@ -45,11 +45,10 @@ std::string bound_text(const std::optional<double>& x, const char* beyond) {
 bool write_csv(const fs::path& dir, const ex::CalibrationResult& r) {
   std::error_code ec;
   fs::create_directories(dir, ec);
-  std::ofstream out(dir / "calibration.csv", std::ios::binary);
-  out << ex::to_csv(r);
-  out.close();
-  if (ec || !out) {
-    std::cerr << "row experiment calibrate: cannot write " << (dir / "calibration.csv").string() << '\n';
+  const auto problem = io::write_output((dir / "calibration.csv").string(), ex::to_csv(r));
+  if (ec || problem) {
+    std::cerr << "row experiment calibrate: cannot write " << (dir / "calibration.csv").string() << ": "
+              << (problem ? *problem : ec.message()) << '\n';
     return false;
   }
   std::printf("wrote:\n  %s\n", (dir / "calibration.csv").string().c_str());

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <thread>
 
 #include "children.hpp"
@@ -16,6 +17,7 @@
 #include "row/conform/cases.hpp"
 #include "row/conform/junit.hpp"
 #include "row/conform/scene.hpp"
+#include "row/io/output_file.hpp"
 #include "signals.hpp"
 
 namespace row::cli {
@@ -207,13 +209,13 @@ int run(const ConformOptions& o, const std::atomic<bool>& stop) {
   }
   std::cout << passed << " of " << selected.size() << " cases passed\n";
   if (!o.junit.empty()) {
-    std::ofstream out(o.junit);
+    std::ostringstream out;
     conform::write_junit(out,
                          "row conform --role " + o.role + " --peer " + o.peer + " (kit " + o.vendor + ", IUT " +
                              (o.iut_vendor.empty() ? o.vendor : o.iut_vendor) + ")",
                          verdicts, roles);
-    if (!out) {
-      std::cerr << "row conform: cannot write " << o.junit << '\n';
+    if (const auto problem = io::write_output(o.junit, out.str())) {  // a FIFO or a device is refused
+      std::cerr << "row conform: cannot write " << o.junit << ": " << *problem << '\n';
       return to_int(ExitCode::usage);
     }
   }

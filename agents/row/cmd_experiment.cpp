@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -25,6 +24,7 @@
 #include "row/experiment/report.hpp"
 #include "row/experiment/trial_scenario.hpp"
 #include "row/io/input_file.hpp"
+#include "row/io/output_file.hpp"
 
 namespace row::cli {
 namespace {
@@ -106,12 +106,11 @@ std::optional<std::vector<double>> list_option(const char* name, const std::stri
   return std::get<std::vector<double>>(std::move(parsed));
 }
 
+/// Writes one output file (a FIFO, a device or a directory in its place is refused, row::io::write_output).
 bool write_file(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) std::cerr << "row experiment: cannot write " << path.string() << '\n';
-  return static_cast<bool>(out);
+  const auto problem = io::write_output(path.string(), text);
+  if (problem) std::cerr << "row experiment: cannot write " << path.string() << ": " << *problem << '\n';
+  return !problem;
 }
 
 /// The largest CSV file `row experiment compare` reads back (row::io::read_input).
@@ -332,10 +331,12 @@ int run_experiments(const Options& o, bool fig9, bool fig10, bool table2 = false
     if (!parsed) return exit_usage;
     *values = std::move(*parsed);
   }
-  for (const double f : fig9 ? flows9 : flows10) {
-    if (!(f >= 50.0 && f <= 3000.0)) {
-      std::cerr << "row experiment: flows must lie in [50, 3000] veh/h\n";
-      return exit_usage;
+  for (const auto* list : {&flows9, &flows10}) {  // --flows and --fig10-flows alike
+    for (const double f : *list) {
+      if (!(f >= 50.0 && f <= 3000.0)) {
+        std::cerr << "row experiment: flows must lie in [50, 3000] veh/h\n";
+        return exit_usage;
+      }
     }
   }
   sim::MergeTrialSetup base;
@@ -346,9 +347,15 @@ int run_experiments(const Options& o, bool fig9, bool fig10, bool table2 = false
     std::cerr << "row experiment: " << *bad << '\n';
     return exit_usage;
   }
-  if (fig10 && budgets.back() > o.cap_s) {
-    std::cerr << "row experiment: a budget exceeds the trial cap (--cap " << o.cap_s << " s)\n";
-    return exit_usage;
+  for (const double b : budgets) {  // every budget, not only the last: a list need not be sorted
+    if (b > o.cap_s) {
+      std::cerr << "row experiment: a budget exceeds the trial cap (--cap " << o.cap_s << " s)\n";
+      return exit_usage;
+    }
+    if (!(b >= 0.0)) {
+      std::cerr << "row experiment: --budgets: a budget must be >= 0 s, not " << b << "\n";
+      return exit_usage;
+    }
   }
   // One set of trials for both figures: a point both use is run once (the same seeds either way).
   std::vector<double> flows = fig9 ? flows9 : std::vector<double>{};
@@ -410,11 +417,15 @@ struct TrialOptions {
   double drop_back_mps = Params{}.drop_back_speed_delta_mps;
 };
 
-void add_trial_options(CLI::App& cmd, TrialOptions& t) {
+/// The options of the single-trial commands; `with_consent` false for failure-trial, whose target lane is always
+/// human-like at consent probability 1 (as Table 2 runs it), so that it refuses a --consent it would ignore.
+void add_trial_options(CLI::App& cmd, TrialOptions& t, bool with_consent = true) {
   cmd.add_option("--strategy", t.strategy, "new or rss")->check(CLI::IsMember({"new", "rss"}))->capture_default_str();
-  cmd.add_option("--consent", t.consent, "consent probability of the target lane (new strategy)")
-      ->check(finite_in(0.0, 1.0))
-      ->capture_default_str();
+  if (with_consent) {
+    cmd.add_option("--consent", t.consent, "consent probability of the target lane (new strategy)")
+        ->check(finite_in(0.0, 1.0))
+        ->capture_default_str();
+  }
   cmd.add_option("--flow", t.flow, "target-lane flow, veh/h")->check(finite_in(50.0, 3000.0))->capture_default_str();
   cmd.add_option("--seed", t.seed, "the experiment's seed (as row experiment --seed)")
       ->capture_default_str()
@@ -478,29 +489,29 @@ void add_run_options(CLI::App& cmd, Options& o, bool fig9, bool fig10, bool loss
   }
 }
 
+/// One figure of `row experiment plot`: DIR/NAME.csv parsed by `parse` and drawn by `script`; a file that does not
+/// parse is refused in one line. @return false when the file is there and could not be drawn; sets `any` when it is.
+template <class Parse, class Script>
+bool replot(const fs::path& dir, const std::string& name, Parse parse, Script script, bool& any) {
+  const auto text = read_file(dir / (name + ".csv"));
+  if (!text) return true;
+  any = true;
+  auto parsed = parse(*text);
+  if (const auto* problem = std::get_if<std::string>(&parsed)) {
+    std::cerr << "row experiment: " << (dir / (name + ".csv")).string() << ": " << *problem << '\n';
+    return false;
+  }
+  return plot(dir, name, script(std::get<0>(parsed), (dir / (name + ".png")).string()));
+}
+
 /// `row experiment plot`: fig9.png, fig10.png and table2.png drawn again from the CSV files in `in`. @return the exit
 /// code.
 int replot_figures(const std::string& in) {
   const fs::path dir(in);
-  bool ok = true, any = false;
-  if (auto text = read_file(dir / "fig9.csv")) {
-    any = true;
-    auto parsed = ex::parse_fig9_csv(*text);
-    ok = std::holds_alternative<std::vector<ex::Fig9Row>>(parsed) &&
-         plot(dir, "fig9", ex::fig9_plot_script(std::get<0>(parsed), (dir / "fig9.png").string())) && ok;
-  }
-  if (auto text = read_file(dir / "fig10.csv")) {
-    any = true;
-    auto parsed = ex::parse_fig10_csv(*text);
-    ok = std::holds_alternative<std::vector<ex::Fig10Row>>(parsed) &&
-         plot(dir, "fig10", ex::fig10_plot_script(std::get<0>(parsed), (dir / "fig10.png").string())) && ok;
-  }
-  if (auto text = read_file(dir / "table2.csv")) {
-    any = true;
-    auto parsed = ex::parse_table2_csv(*text);
-    ok = std::holds_alternative<std::vector<ex::Table2Row>>(parsed) &&
-         plot(dir, "table2", ex::table2_plot_script(std::get<0>(parsed), (dir / "table2.png").string())) && ok;
-  }
+  bool any = false;
+  bool ok = replot(dir, "fig9", ex::parse_fig9_csv, ex::fig9_plot_script, any);
+  ok = replot(dir, "fig10", ex::parse_fig10_csv, ex::fig10_plot_script, any) && ok;
+  ok = replot(dir, "table2", ex::parse_table2_csv, ex::table2_plot_script, any) && ok;
   if (!any) std::cerr << "row experiment: none of fig9.csv, fig10.csv, table2.csv in " << dir.string() << '\n';
   return ok && any ? exit_ok : exit_failed;
 }
@@ -599,7 +610,7 @@ void add_experiment(CLI::App& app, Context& context) {
   auto failure = std::make_shared<TrialOptions>();
   CLI::App* ft = cmd->add_subcommand(
       "failure-trial", "Run Table 2 trial INDEX of (strategy, flow) in-process and print its draws and outcome");
-  add_trial_options(*ft, *failure);
+  add_trial_options(*ft, *failure, false);
   ft->callback([failure] { print_failure_trial(*failure); });
 
   auto one = std::make_shared<TrialOptions>();

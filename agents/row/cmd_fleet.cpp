@@ -7,6 +7,8 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <optional>
+#include <string>
 
 #include "children.hpp"
 #include "commands.hpp"
@@ -407,6 +409,22 @@ int fleet_exit_code(const scenario::Plan& plan, const FleetResult& r, const Refe
   return code;
 }
 
+/// What the trace writer refused during a run: counted, the first kept, reported once at the end (a forged or
+/// malformed sample the writer's checks refuse is not recorded; the run goes on).
+struct RecordingProblems {
+  std::size_t count = 0;
+  std::optional<std::string> first;
+  void note(std::optional<std::string> problem) {
+    if (!problem) return;
+    ++count;
+    if (!first) first = std::move(problem);
+  }
+  void report() const {
+    if (count > 0)
+      std::fprintf(stderr, "row fleet: trace: %zu write(s) refused, the first: %s\n", count, first->c_str());
+  }
+};
+
 /// The run (part 0, or the whole run): recorded, judged, summarised. @return the exit code.
 int run_whole(const FleetOptions& options, const scenario::Plan& plan, const FleetSettings& settings,
               const std::atomic<bool>& stop, const std::filesystem::path& scratch) {
@@ -414,12 +432,13 @@ int run_whole(const FleetOptions& options, const scenario::Plan& plan, const Fle
   const std::string trace_path = !options.trace.empty() ? options.trace : default_trace_name(plan);
   auto recorder = open_recorder(trace_path, plan);
   if (!recorder) return to_int(ExitCode::usage);
+  RecordingProblems problems;
   const FleetResult r = run_fleet(
       plan, settings, stop,
       [&](fleet::Step k, const std::vector<Message>& messages) {
-        for (const auto& m : messages) recorder->write(k, m);
+        for (const auto& m : messages) problems.note(recorder->write(k, m));
         if (options.watch) watch_step(k, messages);
-        recorder->flush();  // a fleet killed mid-run leaves a trace readable up to its last released step
+        problems.note(recorder->flush());  // a fleet killed mid-run leaves a trace readable up to its last step
         judge.add_step(k, messages);
       },
       [&](const fleet::LostVehicle& l) { judge.add_lost(l); });  // before the step it was lost in is judged
@@ -429,8 +448,9 @@ int run_whole(const FleetOptions& options, const scenario::Plan& plan, const Fle
   const auto unmet = judge.unmet();
   print_expectations(plan, unmet);
   print_trust(plan, options.plan.secure.has_value());
-  recorder->write_events(events_of(judge, r, unmet));
-  if (auto error = recorder->close()) std::fprintf(stderr, "row fleet: trace: %s\n", error->c_str());
+  problems.note(recorder->write_events(events_of(judge, r, unmet)));  // refused: the trace lacks its footer
+  problems.note(recorder->close());
+  problems.report();
   print_trace_line(trace_path);
   return fleet_exit_code(plan, r, judge.referee(), unmet);
 }

@@ -63,6 +63,7 @@ row_cli_usage(trial_index_negative "--index: '-1' is not an integer" experiment 
 row_cli_usage(trial_seed_oversize "--seed: '99999999999999999999' is not an integer" experiment trial --seed 99999999999999999999)
 row_cli_usage(trial_scenario_flow_nan "--flow: ${_nan}" experiment trial-scenario --flow nan)
 row_cli_usage(failure_trial_cap_inf "--cap: ${_inf}" experiment failure-trial --cap inf)
+row_cli_usage(failure_trial_refuses_consent "The following arguments were not expected: 0.5 --consent" experiment failure-trial --consent 0.5)
 row_cli_usage(calibrate_target_nan "--target: ${_nan}" experiment calibrate --target nan)
 row_cli_usage(calibrate_trials_few "--trials: '5' is not in" experiment calibrate --trials 5)
 row_cli_usage(calibrate_tolerance_zero "--tolerance: '0' is not in" experiment calibrate --tolerance 0)
@@ -137,6 +138,17 @@ foreach(_bad "fig9|--flows|200:1600:1e-9=--flows 200:1600:1e-9: 1\\.4e\\+12 poin
   add_test(NAME cli.experiment_refuses_${_id} COMMAND ${CMAKE_COMMAND} -DROW=$<TARGET_FILE:row> -DCASE=path
     -DBAD=unused -DDIR=${CMAKE_CURRENT_BINARY_DIR} "-DARGS=experiment|${_args}|--trials|1|--out|${CMAKE_CURRENT_BINARY_DIR}/refused-experiment"
     -DCODE=2 "-DREASON=^row experiment: ${_reason} \\(from:to:step or a,b,c\\)\n$" -P ${_check_bad})
+  set_tests_properties(cli.experiment_refuses_${_id} PROPERTIES LABELS core TIMEOUT 60)
+endforeach()
+# Each flow of --flows and --fig10-flows in [50, 3000] veh/h (also under all); each budget in [0, --cap], not only
+# the last: refused in one line, exit 2, before any trial runs.
+foreach(_bad "all|--fig10-flows|10=flows must lie in \\[50, 3000\\] veh/h"
+             "fig10|--budgets|400,20=a budget exceeds the trial cap \\(--cap 300 s\\)"
+             "fig10|--budgets|-5,20=--budgets: a budget must be >= 0 s, not -5")
+  row_cli_split_case("${_bad}")
+  add_test(NAME cli.experiment_refuses_${_id} COMMAND ${CMAKE_COMMAND} -DROW=$<TARGET_FILE:row> -DCASE=path
+    -DBAD=unused -DDIR=${CMAKE_CURRENT_BINARY_DIR} "-DARGS=experiment|${_args}|--trials|1|--out|${CMAKE_CURRENT_BINARY_DIR}/refused-experiment"
+    -DCODE=2 "-DREASON=^row experiment: ${_reason}\n$" -P ${_check_bad})
   set_tests_properties(cli.experiment_refuses_${_id} PROPERTIES LABELS core TIMEOUT 60)
 endforeach()
 # row experiment calibrate: a bracket that is empty or reaches v_max is refused in one line, exit 2, before any trial.

@@ -20,3 +20,11 @@ if(ROW_WITH_CYCLONEDDS)
   set_tests_properties(experiment.fleet_sample.cyclonedds PROPERTIES LABELS "transport;fleet;cyclonedds"
                        TIMEOUT 1200 RESOURCE_LOCK dds PASS_REGULAR_EXPRESSION "same outcome in-process and over")
 endif()
+
+# `row experiment plot` on a CSV file it cannot parse: one line naming the file and the line, exit 1, nothing drawn.
+add_test(NAME experiment.plot_refuses_a_bad_csv
+         COMMAND ${CMAKE_COMMAND} -DROW=$<TARGET_FILE:row> -DCASE=path -DBAD=unused -DDIR=${CMAKE_CURRENT_BINARY_DIR}
+                 "-DARGS=experiment|plot|--in|${CMAKE_CURRENT_SOURCE_DIR}/bad_csv" -DCODE=1
+                 "-DREASON=^row experiment: .*/bad_csv/fig9\\.csv: line 1: the header is not strategy,[^\n]*\n$"
+                 -P ${PROJECT_SOURCE_DIR}/tests/trace/check_bad_file.cmake)
+set_tests_properties(experiment.plot_refuses_a_bad_csv PROPERTIES LABELS core TIMEOUT 60)
