@@ -18,6 +18,7 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "option_checks.hpp"
+#include "row/experiment/calibration.hpp"
 #include "row/experiment/failure.hpp"
 #include "row/experiment/lane_change.hpp"
 #include "row/experiment/plots.hpp"
@@ -150,7 +151,7 @@ struct Options {
   std::string fig10_flows = "600,1200";
   std::string budgets = "20:180:20";
   double cap_s = to_seconds(sim::MergeTrialSetup{}.time_cap);
-  double drop_back_mps = Params{}.drop_back_speed_delta_mps;  // for sensitivity runs only
+  double drop_back_mps = ex::calibrated_drop_back_mps;  // the fit of row experiment calibrate
   double lateral_s = Params{}.lateral_duration_s;
   std::string losses = "0,0.05,0.2,0.5";  // failures: drop probabilities of the loss sweep
   double loss_flow = 1200.0;
@@ -235,10 +236,10 @@ bool run_table2(const Options& o) {
   const auto points = ex::table2_points();
   const unsigned workers = ex::worker_count(o.threads);
   std::printf(
-      "row experiment table2: %zu points x %zu trials, seed %llu, %u threads, trial cap %g s; f2 speed "
-      "U[10, 25] m/s, acceleration start U[0, 4] s after the move starts, acceleration U[0, 2] m/s^2 up to "
-      "30 m/s; target lane: human-like responders, consent probability 1 (silent)\n",
-      points.size(), o.trials, static_cast<unsigned long long>(o.seed), workers, o.cap_s);
+      "row experiment table2: %zu points x %zu trials, seed %llu, %u threads, trial cap %g s, drop-back %g m/s; "
+      "f2 speed U[10, 25] m/s, acceleration start U[0, 4] s after the move starts, acceleration U[0, 2] m/s^2 up "
+      "to 30 m/s; target lane: human-like responders, consent probability 1 (silent)\n",
+      points.size(), o.trials, static_cast<unsigned long long>(o.seed), workers, o.cap_s, o.drop_back_mps);
   std::fflush(stdout);
   ex::StderrProgress progress("row experiment table2", [&](std::size_t i) {
     return std::string(points[i].strategy == StrategyKind::rss ? "rss" : "new") + " at " +
@@ -270,8 +271,9 @@ bool run_loss_sweep(const Options& o) {
   const unsigned workers = ex::worker_count(o.threads);
   std::printf(
       "row experiment loss: %zu points x %zu trials at %g veh/h (new p=%g, rss), drop on every topic of "
-      "every receiver, seed %llu, %u threads, trial cap %g s\n",
-      points.size(), o.trials, o.loss_flow, o.loss_consent, static_cast<unsigned long long>(o.seed), workers, o.cap_s);
+      "every receiver, seed %llu, %u threads, trial cap %g s, drop-back %g m/s\n",
+      points.size(), o.trials, o.loss_flow, o.loss_consent, static_cast<unsigned long long>(o.seed), workers, o.cap_s,
+      o.drop_back_mps);
   std::fflush(stdout);
   ex::StderrProgress progress("row experiment loss", [&](std::size_t i) {
     return ex::label(points[i].arm) + " loss " + std::to_string(static_cast<int>(std::lround(100 * points[i].loss))) +
@@ -414,7 +416,7 @@ struct TrialOptions {
   std::uint64_t seed = 1;
   std::uint64_t index = 0;
   double cap_s = to_seconds(sim::MergeTrialSetup{}.time_cap);
-  double drop_back_mps = Params{}.drop_back_speed_delta_mps;
+  double drop_back_mps = ex::calibrated_drop_back_mps;  // as the experiments run their trials
 };
 
 /// The options of the single-trial commands; `with_consent` false for failure-trial, whose target lane is always
@@ -472,7 +474,8 @@ void add_run_options(CLI::App& cmd, Options& o, bool fig9, bool fig10, bool loss
       ->check(finite_in(1.0, 3600.0))
       ->capture_default_str();
   cmd.add_option("--drop-back", o.drop_back_mps,
-                 "sensitivity: Params::drop_back_speed_delta_mps, m/s (how fast the ego moves from gap to gap)")
+                 "Params::drop_back_speed_delta_mps, m/s (how fast the ego moves from gap to gap; the default is the "
+                 "calibrated value, 3 reproduces the uncalibrated runs)")
       ->capture_default_str()
       ->check(finite_in(0.0, 100.0));
   cmd.add_option("--lateral", o.lateral_s, "sensitivity: Params::lateral_duration_s, s")

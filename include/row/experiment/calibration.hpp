@@ -24,6 +24,13 @@
 
 namespace row::experiment {
 
+/// The search speed every `row experiment` run uses unless `--drop-back` says otherwise: the fit of
+/// `row experiment calibrate --trials 1000 --threads 2` (12.27 m/s; 95 % interval [11.32, 13.22] m/s;
+/// docs/experiments.md, "Calibration"). The levels of Fig 9 follow from it, and every other claim of the paper is
+/// then an out-of-sample prediction (comparison.md). Fleets and scenarios keep Params' own value (3 m/s): a
+/// scenario describes a manoeuvre, an experiment reproduces the paper's levels.
+inline constexpr double calibrated_drop_back_mps = 12.27;
+
 /// Where a decreasing function crosses a target: the bracket [lo, hi] with f(lo) > target >= f(hi), narrowed to
 /// `tolerance`.
 struct Crossing {
