@@ -10,19 +10,12 @@
 #include <optional>
 #include <utility>
 
+#include "file_kind.hpp"
+
 namespace row::io {
 namespace {
 
-/// @return what a file of mode `mode` is, when it is not a regular file; nullptr for a regular file.
-const char* not_regular(mode_t mode) noexcept {
-  if (S_ISREG(mode)) return nullptr;
-  if (S_ISDIR(mode)) return "a directory";
-  if (S_ISFIFO(mode)) return "a FIFO";
-  if (S_ISCHR(mode)) return "a character device";
-  if (S_ISBLK(mode)) return "a block device";
-  if (S_ISSOCK(mode)) return "a socket";
-  return "not a file";
-}
+using detail::not_regular;
 
 InputError error(const std::string& why) { return InputError{why}; }
 

@@ -8,21 +8,14 @@
 #include <cerrno>
 #include <cstring>
 
+#include "file_kind.hpp"
+
 namespace row::io {
 namespace {
 
-std::string kind_of(mode_t mode) {
-  if (S_ISDIR(mode)) return "a directory";
-  if (S_ISFIFO(mode)) return "a FIFO";
-  if (S_ISCHR(mode)) return "a character device";
-  if (S_ISBLK(mode)) return "a block device";
-  if (S_ISSOCK(mode)) return "a socket";
-  return "not a file";
-}
-
 std::optional<std::string> not_regular(mode_t mode) {
-  if (S_ISREG(mode)) return std::nullopt;
-  return kind_of(mode) + ", not a regular file";
+  if (const char* kind = detail::not_regular(mode)) return std::string(kind) + ", not a regular file";
+  return std::nullopt;
 }
 
 std::optional<std::string> write_all(int fd, const std::string& text) {

@@ -126,23 +126,17 @@ function(row_cli_split_case case)
   set(_id "${id}" PARENT_SCOPE)
 endfunction()
 # Ranges of row experiment (--flows, --budgets, --losses): every component finite, a positive step, at most 1000
-# points; refused in one line, exit 2, before any trial runs (a bound on the run itself: 1e-9 steps once hung).
+# points (a bound on the run itself: 1e-9 steps once hung); each flow of --flows and --fig10-flows (also under all)
+# in [50, 3000] veh/h; each budget in [0, --cap], not only the last. Refused in one line, exit 2, before any trial.
 set(_check_bad ${PROJECT_SOURCE_DIR}/tests/trace/check_bad_file.cmake)
-foreach(_bad "fig9|--flows|200:1600:1e-9=--flows 200:1600:1e-9: 1\\.4e\\+12 points, more than 1000"
-             "fig9|--flows|200:nan:100=--flows 200:nan:100: 'nan' is not a finite number"
-             "fig9|--flows|200:1600:0=--flows 200:1600:0: the step of from:to:step must be positive"
-             "fig9|--flows|1600:200:100=--flows 1600:200:100: from:to:step needs to >= from"
-             "fig10|--budgets|1:1e300:1=--budgets 1:1e300:1: 1e\\+300 points, more than 1000"
-             "failures|--losses|0:1:1e-300=--losses 0:1:1e-300: 1e\\+300 points, more than 1000")
-  row_cli_split_case("${_bad}")
-  add_test(NAME cli.experiment_refuses_${_id} COMMAND ${CMAKE_COMMAND} -DROW=$<TARGET_FILE:row> -DCASE=path
-    -DBAD=unused -DDIR=${CMAKE_CURRENT_BINARY_DIR} "-DARGS=experiment|${_args}|--trials|1|--out|${CMAKE_CURRENT_BINARY_DIR}/refused-experiment"
-    -DCODE=2 "-DREASON=^row experiment: ${_reason} \\(from:to:step or a,b,c\\)\n$" -P ${_check_bad})
-  set_tests_properties(cli.experiment_refuses_${_id} PROPERTIES LABELS core TIMEOUT 60)
-endforeach()
-# Each flow of --flows and --fig10-flows in [50, 3000] veh/h (also under all); each budget in [0, --cap], not only
-# the last: refused in one line, exit 2, before any trial runs.
-foreach(_bad "all|--fig10-flows|10=flows must lie in \\[50, 3000\\] veh/h"
+set(_syntax " \\(from:to:step or a,b,c\\)")
+foreach(_bad "fig9|--flows|200:1600:1e-9=--flows 200:1600:1e-9: 1\\.4e\\+12 points, more than 1000${_syntax}"
+             "fig9|--flows|200:nan:100=--flows 200:nan:100: 'nan' is not a finite number${_syntax}"
+             "fig9|--flows|200:1600:0=--flows 200:1600:0: the step of from:to:step must be positive${_syntax}"
+             "fig9|--flows|1600:200:100=--flows 1600:200:100: from:to:step needs to >= from${_syntax}"
+             "fig10|--budgets|1:1e300:1=--budgets 1:1e300:1: 1e\\+300 points, more than 1000${_syntax}"
+             "failures|--losses|0:1:1e-300=--losses 0:1:1e-300: 1e\\+300 points, more than 1000${_syntax}"
+             "all|--fig10-flows|10=flows must lie in \\[50, 3000\\] veh/h"
              "fig10|--budgets|400,20=a budget exceeds the trial cap \\(--cap 300 s\\)"
              "fig10|--budgets|-5,20=--budgets: a budget must be >= 0 s, not -5")
   row_cli_split_case("${_bad}")

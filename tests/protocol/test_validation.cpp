@@ -125,12 +125,34 @@ TEST(Validate, StampsAtTheirBoundaries) {
   EXPECT_EQ(validate(v, kNow, kLimits), Refusal::stamp_too_old);
 }
 
-TEST(Validate, NegotiationMessages) {
+// A request from a to b and its response, both valid at kNow.
+MergeRequest request_a_to_b() {
   MergeRequest r;
   r.from = "a";
   r.to = "b";
   r.request_id = 1;
   r.sent_at = kNow;
+  return r;
+}
+
+MergeResponse response_b_to_a() {
+  MergeResponse s;
+  s.from = "b";
+  s.to = "a";
+  s.request_id = 1;
+  s.sent_at = kNow;
+  return s;
+}
+
+MergeStatus status_of_a() {
+  MergeStatus st;
+  st.vehicle = "a";  // a status's request_id may be 0: it did not follow a negotiation
+  st.stamp = kNow;
+  return st;
+}
+
+TEST(Validate, NegotiationMessages) {
+  MergeRequest r = request_a_to_b();
   EXPECT_FALSE(validate(r, kNow, kLimits));
   r.version = 1;  // version 1's negotiation messages are refused by name
   EXPECT_EQ(validate(r, kNow, kLimits), Refusal::bad_version);
@@ -140,18 +162,12 @@ TEST(Validate, NegotiationMessages) {
   r.to = "a";
   EXPECT_EQ(validate(r, kNow, kLimits), Refusal::self_addressed);
 
-  MergeResponse s;
-  s.from = "b";
-  s.to = "a";
-  s.request_id = 1;
-  s.sent_at = kNow;
+  MergeResponse s = response_b_to_a();
   EXPECT_FALSE(validate(s, kNow, kLimits));
   s.reason = static_cast<RejectReason>(200);
   EXPECT_EQ(validate(s, kNow, kLimits), Refusal::unknown_enum);
 
-  MergeStatus st;
-  st.vehicle = "a";  // a status's request_id may be 0: it did not follow a negotiation
-  st.stamp = kNow;
+  MergeStatus st = status_of_a();
   EXPECT_FALSE(validate(st, kNow, kLimits));
   st.phase = last_merge_phase;
   st.reason = last_status_reason;
@@ -166,11 +182,8 @@ TEST(Validate, NegotiationMessages) {
 // 0 means "no request" in statuses and stances: a request or a response carrying it is refused, so no responder can
 // be led to grant with grant_request 0 (a stance its own outgoing validation refuses, which silenced its states).
 TEST(Validate, RequestIdZeroIsRefusedInRequestsAndResponses) {
-  MergeRequest r;
-  r.from = "a";
-  r.to = "b";
+  MergeRequest r = request_a_to_b();
   r.request_id = 0;
-  r.sent_at = kNow;
   EXPECT_EQ(validate(r, kNow, kLimits), Refusal::out_of_range);
   r.request_id = 1;
   EXPECT_FALSE(validate(r, kNow, kLimits));
@@ -180,11 +193,8 @@ TEST(Validate, RequestIdZeroIsRefusedInRequestsAndResponses) {
   r.to = "a";  // self-addressing is reported before the id
   EXPECT_EQ(validate(r, kNow, kLimits), Refusal::self_addressed);
 
-  MergeResponse s;
-  s.from = "b";
-  s.to = "a";
+  MergeResponse s = response_b_to_a();
   s.request_id = 0;
-  s.sent_at = kNow;
   EXPECT_EQ(validate(s, kNow, kLimits), Refusal::out_of_range);
   s.request_id = 1;
   EXPECT_FALSE(validate(s, kNow, kLimits));
@@ -192,9 +202,7 @@ TEST(Validate, RequestIdZeroIsRefusedInRequestsAndResponses) {
   s.version = 1;  // the version is reported first
   EXPECT_EQ(validate(s, kNow, kLimits), Refusal::bad_version);
 
-  MergeStatus st;
-  st.vehicle = "a";
-  st.stamp = kNow;
+  MergeStatus st = status_of_a();
   st.request_id = 0;
   EXPECT_FALSE(validate(st, kNow, kLimits));
 }
