@@ -323,24 +323,48 @@ int run_failure_experiments(const Options& o, bool loss) {
   return ok ? exit_ok : exit_failed;
 }
 
-int run_experiments(const Options& o, bool fig9, bool fig10, bool table2 = false) {
+/// The lists of a Fig 9 / Fig 10 run: --flows, --fig10-flows and --budgets, each parsed when the run uses it.
+struct RunLists {
   std::vector<double> flows9, flows10, budgets;
-  for (auto [name, text, values, wanted] :
-       {std::tuple{"--flows", &o.flows, &flows9, fig9}, std::tuple{"--fig10-flows", &o.fig10_flows, &flows10, fig10},
-        std::tuple{"--budgets", &o.budgets, &budgets, fig10}}) {
+};
+
+/// @return the lists, every flow in [50, 3000] veh/h and every budget in [0, --cap]; std::nullopt after saying in one
+/// line on stderr what is refused.
+std::optional<RunLists> run_lists(const Options& o, bool fig9, bool fig10) {
+  RunLists l;
+  for (auto [name, text, values, wanted] : {std::tuple{"--flows", &o.flows, &l.flows9, fig9},
+                                            std::tuple{"--fig10-flows", &o.fig10_flows, &l.flows10, fig10},
+                                            std::tuple{"--budgets", &o.budgets, &l.budgets, fig10}}) {
     if (!wanted) continue;
     auto parsed = list_option(name, *text);
-    if (!parsed) return exit_usage;
+    if (!parsed) return std::nullopt;
     *values = std::move(*parsed);
   }
-  for (const auto* list : {&flows9, &flows10}) {  // --flows and --fig10-flows alike
+  for (const auto* list : {&l.flows9, &l.flows10}) {  // --flows and --fig10-flows alike
     for (const double f : *list) {
       if (!(f >= 50.0 && f <= 3000.0)) {
         std::cerr << "row experiment: flows must lie in [50, 3000] veh/h\n";
-        return exit_usage;
+        return std::nullopt;
       }
     }
   }
+  for (const double b : l.budgets) {  // every budget, not only the last: a list need not be sorted
+    if (b > o.cap_s) {
+      std::cerr << "row experiment: a budget exceeds the trial cap (--cap " << o.cap_s << " s)\n";
+      return std::nullopt;
+    }
+    if (!(b >= 0.0)) {
+      std::cerr << "row experiment: --budgets: a budget must be >= 0 s, not " << b << "\n";
+      return std::nullopt;
+    }
+  }
+  return l;
+}
+
+int run_experiments(const Options& o, bool fig9, bool fig10, bool table2 = false) {
+  const auto lists = run_lists(o, fig9, fig10);
+  if (!lists) return exit_usage;
+  const auto& [flows9, flows10, budgets] = *lists;
   sim::MergeTrialSetup base;
   base.time_cap = from_seconds(o.cap_s);
   base.params.drop_back_speed_delta_mps = o.drop_back_mps;
@@ -348,16 +372,6 @@ int run_experiments(const Options& o, bool fig9, bool fig10, bool table2 = false
   if (auto bad = validate(base.params)) {
     std::cerr << "row experiment: " << *bad << '\n';
     return exit_usage;
-  }
-  for (const double b : budgets) {  // every budget, not only the last: a list need not be sorted
-    if (b > o.cap_s) {
-      std::cerr << "row experiment: a budget exceeds the trial cap (--cap " << o.cap_s << " s)\n";
-      return exit_usage;
-    }
-    if (!(b >= 0.0)) {
-      std::cerr << "row experiment: --budgets: a budget must be >= 0 s, not " << b << "\n";
-      return exit_usage;
-    }
   }
   // One set of trials for both figures: a point both use is run once (the same seeds either way).
   std::vector<double> flows = fig9 ? flows9 : std::vector<double>{};
