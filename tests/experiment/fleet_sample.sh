@@ -4,8 +4,10 @@
 # the same way: completed or not, and at the same time.
 #   fleet_sample.sh ROW DOMAIN N [FLOW [SEED [ARMS]]]     (FIRST=k in the environment: start at trial k)
 # ARMS: space-separated strategy:consent pairs, trial k uses arm k mod |ARMS| (default "new:0.5 new:0.25 new:1 rss:0").
+# DROP_BACK in the environment: the search speed, m/s (default 3, the uncalibrated model: the experiments' calibrated
+# 12.27 m/s generates 60-80 vehicles a trial at 1200 veh/h instead of 18-30, each a process of the fleet).
 set -u
-row=$1 domain=$2 n=$3 flow=${4:-1200} seed=${5:-1}
+row=$1 domain=$2 n=$3 flow=${4:-1200} seed=${5:-1} drop_back=${DROP_BACK:-3}
 read -r -a arms <<<"${6:-new:0.5 new:0.25 new:1 rss:0}"
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
@@ -14,7 +16,7 @@ started=$(date +%s)
 for ((k = ${FIRST:-0}; k < n; k++)); do
   arm=${arms[$((k % ${#arms[@]}))]}
   strategy=${arm%%:*} consent=${arm##*:}
-  args=(--strategy "$strategy" --consent "$consent" --flow "$flow" --seed "$seed" --index "$k")
+  args=(--strategy "$strategy" --consent "$consent" --flow "$flow" --seed "$seed" --index "$k" --drop-back "$drop_back")
   line=$(timeout -k 5 300 "$row" experiment trial "${args[@]}") || { echo "FAIL: in-process trial $k: $line"; exit 1; }
   outcome=$(sed -n 's/^trial [0-9]* seed [0-9]*: \([a-z]*\) time_s \([0-9.]*\) .*/\1/p' <<<"$line")
   time_s=$(sed -n 's/^trial [0-9]* seed [0-9]*: \([a-z]*\) time_s \([0-9.]*\) .*/\2/p' <<<"$line")

@@ -1,8 +1,8 @@
 #pragma once
 /// @file
-/// @brief Files the project writes for a user (experiment CSVs, comparison.md, calibration.csv): written only into
-/// a regular file or a new one, so that a FIFO, a device or a directory in the file's place is refused with a
-/// one-line reason instead of blocking the run or writing into a device.
+/// @brief Files the project writes for a user (experiment CSVs, comparison.md, calibration.csv, a conformance run's
+/// JUnit XML): written only into a regular file or a new one, so that a FIFO, a device or a directory in the file's
+/// place is refused with a one-line reason instead of blocking the run or writing into a device.
 
 #include <optional>
 #include <string>
