@@ -241,10 +241,11 @@ double MergingBase::return_acceleration(const StrategyInput& in, const Neighbour
   const Params& p = setup_.params;
   const VehicleState& ego = *in.ego;
   // On the way back the ego still occupies the target lane until it has left it: keep out of l2's forbidden area as
-  // well as l1's (the adjustment's pace towards a gap must not carry it into l2).
-  const double behind_l2 =
-      occupies_lane(ego, setup_.target_lane) ? follow_limit(ego, n.l2, p) : std::numeric_limits<double>::infinity();
-  return std::min({adjust(in), follow_limit(ego, n.l1, p), behind_l2});
+  // well as l1's (the adjustment's pace towards a gap must not carry it into l2), and do not slow down for the
+  // search in front of f2, whose acceleration is what sends it back: the adjustment's deceleration (towards the lane
+  // speed less drop_back_speed_delta_mps) waits until the ego is back in its own lane.
+  if (!occupies_lane(ego, setup_.target_lane)) return std::min(adjust(in), follow_limit(ego, n.l1, p));
+  return std::min({std::max(adjust(in), 0.0), follow_limit(ego, n.l1, p), follow_limit(ego, n.l2, p)});
 }
 
 void MergingBase::begin_return(const StrategyInput& in, const Neighbours& n, StatusReason why, double speedup,

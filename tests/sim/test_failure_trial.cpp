@@ -117,6 +117,31 @@ TEST(FailureTrial, TheWayBackKeepsOutOfL2) {
   EXPECT_EQ(r.stats.returns, 1U);
 }
 
+// Table 2 trials 638 and 488 of the new strategy at 1200 veh/h (`row experiment failure-trial --strategy new --flow
+// 1200 --index 638`, seed 1): f2 accelerates into the move and the ego goes back. On the way back, while it still
+// occupied L2, the adjustment slowed it towards the search speed (lane speed - drop_back_speed_delta_mps) in front
+// of the accelerating f2, which hit it (638 at 12.27 m/s, 488 at 12.27 and at 3 m/s). It no longer slows down for
+// the search until it is back in its own lane.
+TEST(FailureTrial, TheWayBackDoesNotSlowDownInFrontOfF2) {
+  struct Case {
+    std::uint64_t seed;
+    double drop_back_mps;
+  };
+  for (const Case c : {Case{16814390598340018475ULL, 12.27}, Case{15579815426576281909ULL, 12.27},
+                       Case{15579815426576281909ULL, 3.0}}) {
+    FailureTrialSetup s;
+    s.strategy = StrategyKind::new_strategy;
+    s.flow_veh_h = 1200.0;
+    s.params.drop_back_speed_delta_mps = c.drop_back_mps;
+    draw_failure(s, c.seed);
+    const auto r = run_failure_trial(s, c.seed);
+    EXPECT_TRUE(r.collisions.empty()) << c.seed << " at " << c.drop_back_mps << ": " << r.collisions.front().rear
+                                      << " hit " << r.collisions.front().front;
+    EXPECT_EQ(r.state, FailureState::returned) << c.seed << " at " << c.drop_back_mps;
+    EXPECT_EQ(r.stats.returns, 1U);
+  }
+}
+
 // A batch of drawn trials: every trial has one state; those that merged are split among States 1-3.
 TEST(FailureTrial, StatesPartitionTheTrials) {
   for (auto kind : {StrategyKind::new_strategy, StrategyKind::rss}) {
